@@ -1,0 +1,27 @@
+package org.robograph.bench;
+
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+
+/**
+ * {@code ./robograph bench TARGET}: every benchmark of the project behind one command. Each target is
+ * a picocli subcommand in this package that prints a human table and, with {@code --json FILE}, JSON.
+ */
+@Command(name = "bench", mixinStandardHelpOptions = true,
+        description = "Run a benchmark and print its numbers.",
+        subcommands = {
+            // one line per benchmark target; keep sorted
+        })
+public final class BenchCli implements Runnable {
+    @CommandLine.Spec
+    CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public void run() {
+        spec.commandLine().usage(System.out);
+    }
+
+    public static void main(String[] args) {
+        System.exit(new CommandLine(new BenchCli()).execute(args));
+    }
+}
