@@ -1,6 +1,8 @@
 package org.robograph.nets.expr;
 
 import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
@@ -28,7 +30,6 @@ public final class ExpressionEngine {
     public static final Set<String> SCOPE_NAMES = Set.of("params", "vars", "globals", "msg", "sender", "now", "timer");
 
     private static final ExpressionEngine SHARED = new ExpressionEngine();
-    private static final Pattern NAME_USE = Pattern.compile("\\b(params|vars)\\s*\\.\\s*([A-Za-z_][A-Za-z0-9_]*)");
 
     private final JexlEngine jexl;
     private final JexlFeatures features;
@@ -121,30 +122,32 @@ public final class ExpressionEngine {
         }
         List<ExpressionProblem> problems = new ArrayList<>();
         Set<String> unknown = new TreeSet<>();
+        Set<List<String>> undeclared = new LinkedHashSet<>();
         for (List<String> path : script.getVariables()) {
             String root = path.get(0);
             if (!SCOPE_NAMES.contains(root)) {
                 unknown.add(root);
+            } else if (path.size() > 1 && (root.equals("params") || root.equals("vars"))
+                    && !(root.equals("params") ? declared.params() : declared.vars()).contains(path.get(1))) {
+                undeclared.add(path.subList(0, 2));
             }
         }
         for (String name : unknown) {
-            problems.add(new ExpressionProblem(columnOf(source, name),
+            problems.add(new ExpressionProblem(columnOf(source, Pattern.quote(name)),
                     "unknown name '" + name + "' (in scope: params, vars, globals, msg, sender, now, timer, last(...))"));
         }
-        Matcher m = NAME_USE.matcher(source);
-        while (m.find()) {
-            boolean isParam = m.group(1).equals("params");
-            String name = m.group(2);
-            if (!(isParam ? declared.params() : declared.vars()).contains(name)) {
-                problems.add(new ExpressionProblem(m.start() + 1,
-                        (isParam ? "undeclared parameter '" : "undeclared variable '") + name + "'"));
-            }
+        for (List<String> path : undeclared) {
+            String kind = path.get(0).equals("params") ? "undeclared parameter '" : "undeclared variable '";
+            problems.add(new ExpressionProblem(
+                    columnOf(source, path.get(0) + "\\s*(?:\\.\\s*|\\[\\s*['\"])" + Pattern.quote(path.get(1))),
+                    kind + path.get(1) + "'"));
         }
+        problems.sort(Comparator.comparingInt(ExpressionProblem::column));
         return problems;
     }
 
-    private static int columnOf(String source, String name) {
-        Matcher m = Pattern.compile("\\b" + Pattern.quote(name) + "\\b").matcher(source);
+    private static int columnOf(String source, String regex) {
+        Matcher m = Pattern.compile("\\b" + regex + "\\b").matcher(source);
         return m.find() ? m.start() + 1 : 1;
     }
 }

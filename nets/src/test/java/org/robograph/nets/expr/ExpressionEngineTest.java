@@ -153,6 +153,17 @@ class ExpressionEngineTest {
     }
 
     @Test
+    void checkIgnoresNamesInsideStringLiterals() {
+        assertThat(engine.check("'vars.nothing' + params['x']", new DeclaredNames(Set.of("x"), Set.of()))).isEmpty();
+    }
+
+    @Test
+    void checkFindsUndeclaredNamesInBracketAccess() {
+        assertThat(engine.check("vars['missing']", DeclaredNames.none()))
+                .extracting(ExpressionProblem::message).containsExactly("undeclared variable 'missing'");
+    }
+
+    @Test
     void checkReportsNamesOutOfScope() {
         var problems = engine.check("java.lang.Runtime", DeclaredNames.none());
         assertThat(problems).singleElement().satisfies(p -> assertThat(p.message()).contains("unknown name 'java'"));
