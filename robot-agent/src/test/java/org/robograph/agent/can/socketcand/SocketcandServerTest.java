@@ -15,14 +15,16 @@ import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.robograph.agent.can.CanBusException;
 import org.robograph.agent.can.CanFilter;
 import org.robograph.agent.can.CanFrame;
 import org.robograph.agent.can.LoopbackCanBus;
 
-/** Client and server over loopback TCP. */
-class SocketcandServerIT {
+/** Client and server over loopback TCP (tag "socket": exclude with -DexcludedGroups=socket). */
+@Tag("socket")
+class SocketcandServerTest {
     private static final Duration DEADLINE = Duration.ofSeconds(5);
 
     private LoopbackCanBus.Network network;
