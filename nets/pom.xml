@@ -19,4 +19,16 @@
     <dependency><groupId>net.jqwik</groupId><artifactId>jqwik</artifactId><scope>test</scope></dependency>
     <dependency><groupId>com.tngtech.archunit</groupId><artifactId>archunit-junit5</artifactId><scope>test</scope></dependency>
   </dependencies>
+
+  <build>
+    <resources>
+      <resource><directory>src/main/resources</directory></resource>
+      <!-- the standard task library: plain files in nets/library, resources in the jar -->
+      <resource>
+        <directory>library</directory>
+        <targetPath>org/robograph/nets/library</targetPath>
+        <includes><include>*.net.xml</include><include>index.txt</include></includes>
+      </resource>
+    </resources>
+  </build>
 </project>
