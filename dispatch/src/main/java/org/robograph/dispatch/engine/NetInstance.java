@@ -443,6 +443,10 @@ public final class NetInstance implements EvaluationContext {
                 runOp(op);
             } catch (ExpressionException e) {
                 throw new Failure(op.element() + ": " + e.getMessage());
+            } catch (Failure f) {
+                throw f;
+            } catch (RuntimeException e) {
+                throw new Failure(op.element() + ": " + e);
             }
         }
     }
