@@ -296,7 +296,7 @@ public final class NetValidator {
                     problems.add(new NetProblem(ref, prefix + " joins two transitions ('" + arc.from() + "' to '"
                             + arc.to() + "'); an arc joins a place and a transition", occurrence));
                 } else if (arc.kind() != ArcKind.NORMAL && !fromPlace.get()) {
-                    problems.add(new NetProblem(ref, prefix + ": a " + arc.kind().xmlName()
+                    problems.add(new NetProblem(ref, prefix + ": " + (arc.kind() == ArcKind.INHIBITOR ? "an " : "a ") + arc.kind().xmlName()
                             + " arc must go from a place to a transition", occurrence));
                 }
             }

@@ -1,0 +1,15 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<net xmlns="urn:robograph:net:1" name="BROKEN">
+  <places>
+    <place id="p1" marked="true"/>
+    <place id="p2" final="true"/>
+  </places>
+  <transitions>
+    <transition id="t1"/>
+    <transition id="t2"/>
+  </transitions>
+  <arcs>
+    <arc from="p1" to="t1"/>
+    <arc from="t1" to="t2"/>
+  </arcs>
+</net>

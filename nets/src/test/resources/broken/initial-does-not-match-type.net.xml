@@ -1,0 +1,10 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<net xmlns="urn:robograph:net:1" name="BROKEN">
+  <variables>
+    <var name="count" type="integer" initial="'none'"/>
+  </variables>
+  <places>
+    <place id="p1" marked="true"/>
+    <place id="p2" final="true"/>
+  </places>
+</net>

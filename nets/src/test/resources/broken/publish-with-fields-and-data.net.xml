@@ -1,0 +1,11 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<net xmlns="urn:robograph:net:1" name="BROKEN">
+  <places>
+    <place id="p1" marked="true">
+      <publish type="say_text">
+        <field name="text">'hello'</field>
+        <data>{'text': 'hello'}</data>
+      </publish>
+    </place>
+  </places>
+</net>
