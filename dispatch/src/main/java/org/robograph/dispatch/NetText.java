@@ -1,13 +1,14 @@
 package org.robograph.dispatch;
 
 import org.robograph.nets.model.PetriNet;
+import org.robograph.nets.xml.NetWriter;
 
-/** The canonical text of a net: its XML when the nets module can write it, else the model's own text. */
-final class NetText {
+/** The canonical text of a net: its XML as the nets module writes it. */
+public final class NetText {
     private NetText() {
     }
 
-    static String of(PetriNet net) {
-        return net.toString();
+    public static String of(PetriNet net) {
+        return NetWriter.write(net);
     }
 }
