@@ -17,7 +17,6 @@ import org.slf4j.LoggerFactory;
 import java.io.IOException;
 import java.util.ArrayList;
 import java.util.Collection;
-import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
@@ -191,7 +190,7 @@ public final class Broker {
                 return;
             }
         }
-        Set<String> receivers = new HashSet<>();
+        Set<String> receivers = ConcurrentHashMap.newKeySet();
         synchronized (s.pendingQueries) {
             s.pendingQueries.put(q.qid().text(), receivers);
         }
@@ -258,11 +257,13 @@ public final class Broker {
                 FrameWriter.writeMsg(type, from, addressed ? to.toString() : null, System.currentTimeMillis(),
                         seq.incrementAndGet(), data, mid, qid, encoded);
             }
+            if (receiverNames != null) {
+                receiverNames.add(r.name());
+            }
             if (r.deliver(encoded.retainedDuplicate(), latest, type, from)) {
                 delivered++;
-                if (receiverNames != null) {
-                    receiverNames.add(r.name());
-                }
+            } else if (receiverNames != null) {
+                receiverNames.remove(r.name());
             }
         }
         if (encoded != null) {
