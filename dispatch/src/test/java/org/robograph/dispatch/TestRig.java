@@ -94,7 +94,7 @@ public final class TestRig implements DispatcherListener {
     }
 
     public Map<String, Object> end(String id) {
-        return ofType(Dispatcher.END).stream().map(BusMessage::data).filter(d -> id.equals(d.get("id"))).findFirst()
+        return ofType(Dispatcher.END).stream().map(BusMessage::data).filter(d -> id.equals(d.get("id"))).reduce((a, b) -> b)
                 .orElseThrow(() -> new AssertionError("no End_Petri_Net for " + id + "; saw " + types()));
     }
 
