@@ -47,6 +47,9 @@
     <jnats.version>2.20.5</jnats.version>
     <selenium.version>4.53.0</selenium.version>
     <awaitility.version>4.3.0</awaitility.version>
+    <testfx.version>4.0.18</testfx.version>
+    <!-- 17.0.10, not 21.x: the 21 Monocle jars are Java 21 bytecode and fail on Java 17 -->
+    <monocle.version>17.0.10</monocle.version>
   </properties>
 
   <dependencyManagement>
@@ -200,6 +203,21 @@
         <groupId>com.tngtech.archunit</groupId>
         <artifactId>archunit-junit5</artifactId>
         <version>${archunit.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.testfx</groupId>
+        <artifactId>testfx-core</artifactId>
+        <version>${testfx.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.testfx</groupId>
+        <artifactId>testfx-junit5</artifactId>
+        <version>${testfx.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.testfx</groupId>
+        <artifactId>openjfx-monocle</artifactId>
+        <version>${monocle.version}</version>
       </dependency>
     </dependencies>
   </dependencyManagement>
