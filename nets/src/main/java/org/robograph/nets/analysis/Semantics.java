@@ -16,6 +16,23 @@ interface Semantics {
 
     boolean isEnabled(long[] marking, int transition);
 
+    /** Words in a transition mask: {@code (transitionCount() + 63) / 64}. */
+    default int transitionWords() {
+        return (transitionCount() + 63) >>> 6;
+    }
+
+    /**
+     * Writes into {@code mask} a superset of the transitions enabled in {@code marking} (bit {@code t} of word
+     * {@code t / 64}); the explorer asks {@link #isEnabled} only about these.
+     */
+    default void candidates(long[] marking, long[] mask) {
+        java.util.Arrays.fill(mask, -1L);
+        int tail = transitionCount() & 63;
+        if (tail != 0) {
+            mask[mask.length - 1] = (1L << tail) - 1;
+        }
+    }
+
     /**
      * Fires an enabled transition in place. Returns false, leaving {@code marking} unspecified, when the
      * successor cannot be represented (a P/T counter overflow).

@@ -1,48 +1,54 @@
 package org.robograph.nets.analysis;
 
-import java.util.Arrays;
-
 /**
- * The reachability graph, explored breadth-first: markings packed in one flat {@code long[]} arena
- * (state {@code i} at {@code [i * words, (i + 1) * words)}), an open-addressing hash set of state
- * indexes, a parent pointer and parent transition per state (shortest firing sequences), and successor
- * lists in compressed-row form (states are expanded in index order, so their edges are contiguous).
- * No object per state. Bounded by {@link Limits}: when a bound is hit the graph holds the states found
- * so far and {@link #complete()} is false.
+ * The reachability graph, explored breadth-first: markings packed in a paged {@code long[]} arena
+ * (state {@code i} at offset {@code (i mod PAGE) * words} of page {@code i / PAGE}), an open-addressing hash
+ * set of state indexes, a parent pointer and parent transition per state (shortest firing sequences), and
+ * successor lists in compressed-row form (states are expanded in index order, so their edges are
+ * contiguous). No object per state, and growth adds pages instead of copying. Bounded by {@link Limits}:
+ * when a bound is hit the graph holds the states found so far and {@link #complete()} is false.
  */
 final class StateSpace {
     private static final int NONE = -1;
-    private static final long MAX_ARRAY = Integer.MAX_VALUE - 16;
+    private static final int PAGE_BITS = 16;
+    private static final int PAGE = 1 << PAGE_BITS;
+    private static final int PAGE_MASK = PAGE - 1;
+    private static final int EDGE_PAGE_BITS = 18;
+    private static final int EDGE_PAGE = 1 << EDGE_PAGE_BITS;
+    private static final int EDGE_PAGE_MASK = EDGE_PAGE - 1;
+    private static final long MAX_EDGES = Integer.MAX_VALUE - 1;
 
     private final Semantics semantics;
     private final int words;
     private final long memoryBudget;
     private final long maxStates;
 
-    private long[] arena;
-    private int[] hashes;
-    private int[] parent;
-    private int[] parentTransition;
+    private long[][] arena = new long[16][];
+    private int[][] hashes = new int[16][];
+    private int[][] parent = new int[16][];
+    private int[][] parentTransition = new int[16][];
+    private int[][] edgeStart = new int[16][];
+    private int statePages;
     private int[] table;
     private int tableMask;
     private int count;
 
-    private int[] edgeStart;
-    private int[] edgeTarget;
-    private int[] edgeTransition;
+    private int[][] edgeTarget = new int[16][];
+    private int[][] edgeTransition = new int[16][];
+    private int edgePages;
     private long edgeCount;
 
+    private long bytes;
     private int expanded;
     private boolean complete;
     private String stopReason = "";
     private int overflowState = NONE;
-    private int overflowTransition = NONE;
     private long nanos;
 
     private StateSpace(Semantics semantics, Limits limits) {
         this.semantics = semantics;
         this.words = semantics.words();
-        this.maxStates = Math.min(limits.maxStates(), MAX_ARRAY / Math.max(1, words));
+        this.maxStates = Math.min(limits.maxStates(), Integer.MAX_VALUE - 1);
         Runtime rt = Runtime.getRuntime();
         long free = rt.maxMemory() - (rt.totalMemory() - rt.freeMemory());
         this.memoryBudget = Math.min(limits.maxMemory(), (long) (free * 0.85));
@@ -54,77 +60,74 @@ final class StateSpace {
         try {
             s.run();
         } catch (OutOfMemoryError e) {
-            // a last resort: the budget normally stops us first; the arrays are still consistent
+            // a last resort: the budget normally stops us first; what was stored is still consistent
             s.complete = false;
             s.stopReason = "the JVM ran out of memory (raise -Xmx or lower --max-memory)";
+            s.edgeCount = s.expanded == 0 ? 0 : s.edgeBegin(s.expanded);
         }
         s.nanos = System.nanoTime() - start;
         return s;
     }
 
-    private long bytes() {
-        long b = (long) arena.length * 8 + (long) hashes.length * 4 * 3 + (long) table.length * 4;
-        b += (long) edgeStart.length * 4 + (long) edgeTarget.length * 8;
-        return b;
-    }
-
-    private boolean fits(long extraBytes) {
-        return bytes() + extraBytes <= memoryBudget;
-    }
-
     private void run() {
-        int initialCapacity = 1024;
-        arena = new long[initialCapacity * words];
-        hashes = new int[initialCapacity];
-        parent = new int[initialCapacity];
-        parentTransition = new int[initialCapacity];
-        table = new int[initialCapacity * 2];
+        table = new int[1024];
         tableMask = table.length - 1;
-        edgeStart = new int[initialCapacity + 1];
-        edgeTarget = new int[initialCapacity * 4];
-        edgeTransition = new int[initialCapacity * 4];
-
+        bytes = table.length * 4L;
+        if (!addStatePage() || !addEdgePage()) {
+            stop(0, "max-memory is too small for one page of states");
+            return;
+        }
         long[] cur = new long[words];
         long[] next = new long[words];
+        long[] mask = new long[semantics.transitionWords()];
         semantics.initial(cur);
-        insert(cur, NONE, NONE);
-        int tc = semantics.transitionCount();
-        int e = 0;
+        insert(cur, NONE, NONE, hash(cur, words));
+        long e = 0;
         for (int s = 0; s < count; s++) {
-            System.arraycopy(arena, s * words, cur, 0, words);
-            edgeStart[s] = e;
-            for (int t = 0; t < tc; t++) {
-                if (!semantics.isEnabled(cur, t)) {
-                    continue;
-                }
-                System.arraycopy(cur, 0, next, 0, words);
-                if (!semantics.fire(next, t)) {
-                    overflowState = s;
-                    overflowTransition = t;
-                    stop(s, "a token count exceeds the counter width (a place may be unbounded)");
-                    return;
-                }
-                int target = lookup(next);
-                if (target == NONE) {
-                    if (count >= maxStates) {
-                        stop(s, "max-states (" + maxStates + ") reached");
+            marking(s, cur);
+            setEdgeStart(s, e);
+            semantics.candidates(cur, mask);
+            for (int mw = 0; mw < mask.length; mw++) {
+                long bits = mask[mw];
+                while (bits != 0) {
+                    int t = (mw << 6) + Long.numberOfTrailingZeros(bits);
+                    bits &= bits - 1;
+                    if (!semantics.isEnabled(cur, t)) {
+                        continue;
+                    }
+                    System.arraycopy(cur, 0, next, 0, words);
+                    if (!semantics.fire(next, t)) {
+                        overflowState = s;
+                        stop(s, "a token count exceeds the counter width (a place may be unbounded)");
                         return;
                     }
-                    if (!ensureStateCapacity()) {
-                        stop(s, "max-memory reached after " + count + " states");
+                    int h = hash(next, words);
+                    int target = lookup(next, h);
+                    if (target == NONE) {
+                        if (count >= maxStates) {
+                            stop(s, "max-states (" + maxStates + ") reached");
+                            return;
+                        }
+                        if (!ensureStateCapacity()) {
+                            stop(s, "max-memory reached after " + count + " states");
+                            return;
+                        }
+                        target = insert(next, s, t, h);
+                    }
+                    if (e >= (long) edgePages << EDGE_PAGE_BITS && (e >= MAX_EDGES || !addEdgePage())) {
+                        stop(s, "max-memory reached after " + count + " states (edges)");
                         return;
                     }
-                    target = insert(next, s, t);
+                    edgeTarget[(int) (e >>> EDGE_PAGE_BITS)][(int) (e & EDGE_PAGE_MASK)] = target;
+                    edgeTransition[(int) (e >>> EDGE_PAGE_BITS)][(int) (e & EDGE_PAGE_MASK)] = t;
+                    e++;
                 }
-                if (e == edgeTarget.length && !growEdges()) {
-                    stop(s, "max-memory reached after " + count + " states (edges)");
-                    return;
-                }
-                edgeTarget[e] = target;
-                edgeTransition[e] = t;
-                e++;
             }
-            edgeStart[s + 1] = e;
+            if (s + 1 >= (long) statePages << PAGE_BITS && !addStatePage()) {
+                stop(s, "max-memory reached after " + count + " states");
+                return;
+            }
+            setEdgeStart(s + 1, e);
             edgeCount = e;
             expanded = s + 1;
         }
@@ -135,34 +138,63 @@ final class StateSpace {
         complete = false;
         stopReason = reason;
         expanded = state;
-        edgeCount = edgeStart[state];
+        edgeCount = state == 0 ? 0 : edgeBegin(state);
+    }
+
+    private void setEdgeStart(int s, long e) {
+        edgeStart[s >>> PAGE_BITS][s & PAGE_MASK] = (int) e;
+    }
+
+    private boolean fits(long extra) {
+        return bytes + extra <= memoryBudget;
+    }
+
+    private boolean addStatePage() {
+        long pageBytes = (long) PAGE * (8L * words + 16);
+        if (!fits(pageBytes)) {
+            return false;
+        }
+        if (statePages == arena.length) {
+            int n = arena.length * 2;
+            arena = java.util.Arrays.copyOf(arena, n);
+            hashes = java.util.Arrays.copyOf(hashes, n);
+            parent = java.util.Arrays.copyOf(parent, n);
+            parentTransition = java.util.Arrays.copyOf(parentTransition, n);
+            edgeStart = java.util.Arrays.copyOf(edgeStart, n);
+        }
+        arena[statePages] = new long[PAGE * words];
+        hashes[statePages] = new int[PAGE];
+        parent[statePages] = new int[PAGE];
+        parentTransition[statePages] = new int[PAGE];
+        edgeStart[statePages] = new int[PAGE];
+        statePages++;
+        bytes += pageBytes;
+        return true;
+    }
+
+    private boolean addEdgePage() {
+        long pageBytes = EDGE_PAGE * 8L;
+        if (!fits(pageBytes)) {
+            return false;
+        }
+        if (edgePages == edgeTarget.length) {
+            edgeTarget = java.util.Arrays.copyOf(edgeTarget, edgePages * 2);
+            edgeTransition = java.util.Arrays.copyOf(edgeTransition, edgePages * 2);
+        }
+        edgeTarget[edgePages] = new int[EDGE_PAGE];
+        edgeTransition[edgePages] = new int[EDGE_PAGE];
+        edgePages++;
+        bytes += pageBytes;
+        return true;
     }
 
     private boolean ensureStateCapacity() {
-        if (count < hashes.length && (long) count * 2 < table.length) {
-            return true;
+        if (count >= (long) statePages << PAGE_BITS && !addStatePage()) {
+            return false;
         }
-        if (count >= hashes.length) {
-            long n = Math.min(MAX_ARRAY / Math.max(1, words), (long) hashes.length * 2);
-            if (n <= count) {
-                return false;
-            }
-            long extra = (n - hashes.length) * (8L * words + 12 + 4);
-            if (!fits(extra)) {
-                n = hashes.length + (memoryBudget - bytes()) / (8L * words + 16);
-                if (n <= count + 1) {
-                    return false;
-                }
-            }
-            int cap = (int) n;
-            arena = Arrays.copyOf(arena, cap * words);
-            hashes = Arrays.copyOf(hashes, cap);
-            parent = Arrays.copyOf(parent, cap);
-            parentTransition = Arrays.copyOf(parentTransition, cap);
-            edgeStart = Arrays.copyOf(edgeStart, cap + 1);
-        }
-        if ((long) count * 2 >= table.length) {
-            if (table.length >= 1 << 30 || !fits((long) table.length * 4)) {
+        // load factor at most 0.7; growing needs the old and the new table at once
+        if ((long) count * 10 >= (long) table.length * 7) {
+            if (table.length >= 1 << 30 || !fits(table.length * 8L)) {
                 return false;
             }
             rehash(table.length * 2);
@@ -170,27 +202,13 @@ final class StateSpace {
         return true;
     }
 
-    private boolean growEdges() {
-        long n = Math.min(MAX_ARRAY, (long) edgeTarget.length * 2);
-        if (n <= edgeTarget.length) {
-            return false;
-        }
-        if (!fits((n - edgeTarget.length) * 8)) {
-            n = edgeTarget.length + (memoryBudget - bytes()) / 8;
-            if (n <= edgeTarget.length + 1) {
-                return false;
-            }
-        }
-        edgeTarget = Arrays.copyOf(edgeTarget, (int) n);
-        edgeTransition = Arrays.copyOf(edgeTransition, (int) n);
-        return true;
-    }
-
     private void rehash(int size) {
+        int[] old = table;
         table = new int[size];
         tableMask = size - 1;
+        bytes += (long) (size - old.length) * 4;
         for (int i = 0; i < count; i++) {
-            int slot = hashes[i] & tableMask;
+            int slot = hashes[i >>> PAGE_BITS][i & PAGE_MASK] & tableMask;
             while (table[slot] != 0) {
                 slot = (slot + 1) & tableMask;
             }
@@ -207,8 +225,7 @@ final class StateSpace {
         return (int) (h ^ (h >>> 32));
     }
 
-    private int lookup(long[] m) {
-        int h = hash(m, words);
+    private int lookup(long[] m, int h) {
         int slot = h & tableMask;
         while (true) {
             int entry = table[slot];
@@ -216,7 +233,7 @@ final class StateSpace {
                 return NONE;
             }
             int idx = entry - 1;
-            if (hashes[idx] == h && equalsAt(idx, m)) {
+            if (hashes[idx >>> PAGE_BITS][idx & PAGE_MASK] == h && equalsAt(idx, m)) {
                 return idx;
             }
             slot = (slot + 1) & tableMask;
@@ -224,22 +241,24 @@ final class StateSpace {
     }
 
     private boolean equalsAt(int idx, long[] m) {
-        int base = idx * words;
+        long[] page = arena[idx >>> PAGE_BITS];
+        int base = (idx & PAGE_MASK) * words;
         for (int w = 0; w < words; w++) {
-            if (arena[base + w] != m[w]) {
+            if (page[base + w] != m[w]) {
                 return false;
             }
         }
         return true;
     }
 
-    private int insert(long[] m, int from, int transition) {
+    private int insert(long[] m, int from, int transition, int h) {
         int idx = count++;
-        int h = hash(m, words);
-        System.arraycopy(m, 0, arena, idx * words, words);
-        hashes[idx] = h;
-        parent[idx] = from;
-        parentTransition[idx] = transition;
+        int page = idx >>> PAGE_BITS;
+        int off = idx & PAGE_MASK;
+        System.arraycopy(m, 0, arena[page], off * words, words);
+        hashes[page][off] = h;
+        parent[page][off] = from;
+        parentTransition[page][off] = transition;
         int slot = h & tableMask;
         while (table[slot] != 0) {
             slot = (slot + 1) & tableMask;
@@ -279,58 +298,53 @@ final class StateSpace {
     }
 
     long memoryBytes() {
-        return bytes();
+        return bytes;
     }
 
-    /** The state and transition whose firing overflowed a counter, or -1. */
+    /** The state whose successor overflowed a P/T counter, or -1. */
     int overflowState() {
         return overflowState;
     }
 
-    int overflowTransition() {
-        return overflowTransition;
-    }
-
     void marking(int state, long[] out) {
-        System.arraycopy(arena, state * words, out, 0, words);
-    }
-
-    long tokens(int state, int place, long[] scratch) {
-        marking(state, scratch);
-        return semantics.tokens(scratch, place);
+        System.arraycopy(arena[state >>> PAGE_BITS], (state & PAGE_MASK) * words, out, 0, words);
     }
 
     int edgeBegin(int state) {
-        return edgeStart[state];
+        return edgeStart[state >>> PAGE_BITS][state & PAGE_MASK];
     }
 
     int edgeEnd(int state) {
-        return edgeStart[state + 1];
+        return edgeBegin(state + 1);
     }
 
     int edgeTarget(int edge) {
-        return edgeTarget[edge];
+        return edgeTarget[edge >>> EDGE_PAGE_BITS][edge & EDGE_PAGE_MASK];
     }
 
     int edgeTransition(int edge) {
-        return edgeTransition[edge];
+        return edgeTransition[edge >>> EDGE_PAGE_BITS][edge & EDGE_PAGE_MASK];
+    }
+
+    private int parentOf(int s) {
+        return parent[s >>> PAGE_BITS][s & PAGE_MASK];
     }
 
     /** The shortest firing sequence (transition indexes) from the initial marking to {@code state}. */
     int[] pathTo(int state) {
         int n = 0;
-        for (int s = state; parent[s] != NONE; s = parent[s]) {
+        for (int s = state; parentOf(s) != NONE; s = parentOf(s)) {
             n++;
         }
         int[] path = new int[n];
-        for (int s = state; parent[s] != NONE; s = parent[s]) {
-            path[--n] = parentTransition[s];
+        for (int s = state; parentOf(s) != NONE; s = parentOf(s)) {
+            path[--n] = parentTransition[s >>> PAGE_BITS][s & PAGE_MASK];
         }
         return path;
     }
 
-    /** Bytes still available under the budget, for the SCC pass. */
+    /** Bytes still available under the budget, for the component pass. */
     long remainingBudget() {
-        return memoryBudget - bytes();
+        return memoryBudget - bytes;
     }
 }

@@ -121,9 +121,9 @@ class ScalableNetsTest {
     @Test
     void maxMemoryGivesAnIncompleteResultNotAnError() {
         AnalysisReport r = Analyzer.analyzeBinary(ScalableNets.tokenRing(16),
-                OPTIONS.withLimits(new Limits(Long.MAX_VALUE, 1L << 20)));
+                OPTIONS.withLimits(new Limits(Long.MAX_VALUE, 8L << 20)));
         assertThat(r.complete()).isFalse();
         assertThat(r.stopReason()).contains("max-memory");
-        assertThat(r.memoryBytes()).isLessThanOrEqualTo(1L << 20);
+        assertThat(r.memoryBytes()).isLessThanOrEqualTo(8L << 20);
     }
 }
