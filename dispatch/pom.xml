@@ -15,6 +15,7 @@
   <dependencies>
     <dependency><groupId>org.robograph</groupId><artifactId>robograph-nets</artifactId></dependency>
     <dependency><groupId>org.robograph</groupId><artifactId>jipc-broker</artifactId></dependency>
+    <dependency><groupId>com.fasterxml.jackson.core</groupId><artifactId>jackson-databind</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
     <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId></dependency>
     <dependency><groupId>ch.qos.logback</groupId><artifactId>logback-classic</artifactId><scope>runtime</scope></dependency>
