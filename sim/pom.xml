@@ -17,4 +17,15 @@
     <dependency><groupId>com.fasterxml.jackson.dataformat</groupId><artifactId>jackson-dataformat-yaml</artifactId></dependency>
     <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId></dependency>
   </dependencies>
+
+  <build>
+    <resources>
+      <resource><directory>src/main/resources</directory></resource>
+      <!-- the shipped worlds, on the class path as worlds/*.yaml -->
+      <resource>
+        <directory>worlds</directory>
+        <targetPath>worlds</targetPath>
+      </resource>
+    </resources>
+  </build>
 </project>

@@ -1,0 +1,4 @@
+package org.robograph.sim.kinematics;
+
+/** The two driven wheels. */
+public enum Wheel { LEFT, RIGHT }
