@@ -23,6 +23,7 @@ import java.util.Map;
 import java.util.Optional;
 import java.util.Set;
 import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicLong;
 
 /**
@@ -125,6 +126,10 @@ public final class Broker {
     private void publish(ClientSession s, ClientFrame.Pub p, ByteBufAllocator alloc) {
         metrics.msgsIn.increment();
         String ref = p.mid().map(Id::text).orElse("pub");
+        if (p.ack() && p.mid().isEmpty()) {
+            s.send(error(ErrorCode.MISSING_FIELD, "pub: 'ack' needs a 'mid'", ref));
+            return;
+        }
         Catalog.TypeInfo type = catalog.get(p.type());
         if (type != null && type.schema.isPresent()) {
             Optional<String> violation = validate(type, p.data());
@@ -136,11 +141,13 @@ public final class Broker {
         DedupWindow window = null;
         if (p.mid().isPresent()) {
             window = window(s.name());
-            Integer previous = window.get(p.mid().get().text());
+            Object previous = window.get(p.mid().get().text());
             if (previous != null) {
                 metrics.duplicates.increment();
-                if (p.ack()) {
-                    answerAck(s, p, previous);
+                if (p.ack() && previous instanceof Integer delivered) {
+                    s.send(ackFor(p, delivered));
+                } else if (p.ack() && previous instanceof AckTracker pending) {
+                    pending.extraAcks.incrementAndGet();
                 }
                 return;
             }
@@ -148,24 +155,72 @@ public final class Broker {
         if (s.publishedTypes.add(p.type())) {
             catalog.notePublisher(p.type(), s.name());
         }
-        int delivered = route(s, p.type(), p.to().orElse(null), p.data(), p.mid().orElse(null), null,
-                type != null && type.latest, alloc, null);
-        if (window != null) {
-            window.put(p.mid().get().text(), delivered);
+        boolean latest = type != null && type.latest;
+        if (!p.ack()) {
+            int delivered = route(s, p.type(), p.to().orElse(null), p.data(), p.mid().orElse(null), null, latest,
+                    alloc, null, null);
+            if (window != null) {
+                window.put(p.mid().get().text(), delivered);
+            }
+            return;
         }
-        if (p.ack()) {
-            answerAck(s, p, delivered);
-        }
+        AckTracker tracker = new AckTracker(s.name(), p, window);
+        window.put(p.mid().get().text(), tracker);
+        route(s, p.type(), p.to().orElse(null), p.data(), p.mid().orElse(null), null, latest, alloc, null, tracker);
+        tracker.written(true);
     }
 
-    private void answerAck(ClientSession s, ClientFrame.Pub p, int delivered) {
-        Id mid = p.mid().orElse(Id.of("?"));
+    private ServerFrame ackFor(ClientFrame.Pub p, int delivered) {
+        Id mid = p.mid().orElseThrow();
         if (delivered == 0 && p.to().isPresent()) {
             metrics.noReceiver.increment();
-            s.send(error(ErrorCode.NO_RECEIVER, "no subscriber named " + p.to().get() + " receives " + p.type(),
-                    mid.text()));
-        } else {
-            s.send(new ServerFrame.Ack(mid, delivered));
+            return error(ErrorCode.NO_RECEIVER, "no subscriber named " + p.to().get() + " receives " + p.type(),
+                    mid.text());
+        }
+        return new ServerFrame.Ack(mid, delivered);
+    }
+
+    /**
+     * Counts the deliveries of one acknowledged publish as they reach the receivers' sockets, and then
+     * acknowledges to whichever connection holds the publisher's name: an ack is never sent for a message
+     * still sitting in the broker's buffers. Starts with one guard count, released after routing.
+     */
+    private final class AckTracker implements ClientSession.Outcome {
+        private final String publisher;
+        private final ClientFrame.Pub pub;
+        private final DedupWindow window;
+        private final AtomicInteger pending = new AtomicInteger(1);
+        private final AtomicInteger written = new AtomicInteger(-1);
+        /** Duplicates of this publish that arrived before it was acknowledged: each gets the ack too. */
+        final AtomicInteger extraAcks = new AtomicInteger();
+
+        AckTracker(String publisher, ClientFrame.Pub pub, DedupWindow window) {
+            this.publisher = publisher;
+            this.pub = pub;
+            this.window = window;
+        }
+
+        void expect() {
+            pending.incrementAndGet();
+        }
+
+        @Override
+        public void written(boolean success) {
+            if (success) {
+                written.incrementAndGet();
+            }
+            if (pending.decrementAndGet() == 0) {
+                int delivered = written.get();
+                window.put(pub.mid().orElseThrow().text(), delivered);
+                ClientSession s = sessions.get(publisher);
+                if (s != null) {
+                    ServerFrame ack = ackFor(pub, delivered);
+                    for (int i = extraAcks.get(); i > 0; i--) {
+                        s.channel().write(ack, s.channel().voidPromise());
+                    }
+                    s.channel().writeAndFlush(ack, s.channel().voidPromise());
+                }
+            }
         }
     }
 
@@ -194,7 +249,8 @@ public final class Broker {
         synchronized (s.pendingQueries) {
             s.pendingQueries.put(q.qid().text(), receivers);
         }
-        int delivered = route(s, q.type(), q.to().orElse(null), q.data(), null, q.qid(), false, alloc, receivers);
+        int delivered = route(s, q.type(), q.to().orElse(null), q.data(), null, q.qid(), false, alloc, receivers,
+                null);
         if (delivered == 0) {
             synchronized (s.pendingQueries) {
                 s.pendingQueries.remove(q.qid().text());
@@ -226,7 +282,7 @@ public final class Broker {
         }
         ByteBuf buf = alloc.ioBuffer(r.data().length() + 64);
         FrameWriter.write(new ServerFrame.Reply(r.qid(), s.name(), r.data()), buf);
-        requester.deliver(buf, false, null, null);
+        requester.deliver(buf, false, null, null, null);
     }
 
     /**
@@ -234,7 +290,7 @@ public final class Broker {
      * subscription, {@code to} of the publish, and the receiver's access rights. Encodes it once.
      */
     private int route(ClientSession sender, String type, NamePattern to, RawJson data, Id mid, Id qid, boolean latest,
-                      ByteBufAllocator alloc, Set<String> receiverNames) {
+                      ByteBufAllocator alloc, Set<String> receiverNames, AckTracker tracker) {
         SubscriptionIndex.Target[] targets = subscriptions.resolve(type);
         if (targets.length == 0) {
             return 0;
@@ -260,10 +316,18 @@ public final class Broker {
             if (receiverNames != null) {
                 receiverNames.add(r.name());
             }
-            if (r.deliver(encoded.retainedDuplicate(), latest, type, from)) {
+            if (tracker != null) {
+                tracker.expect();
+            }
+            if (r.deliver(encoded.retainedDuplicate(), latest, type, from, tracker)) {
                 delivered++;
-            } else if (receiverNames != null) {
-                receiverNames.remove(r.name());
+            } else {
+                if (receiverNames != null) {
+                    receiverNames.remove(r.name());
+                }
+                if (tracker != null) {
+                    tracker.written(false);
+                }
             }
         }
         if (encoded != null) {
@@ -298,23 +362,24 @@ public final class Broker {
 
     /** The most recent {@code mid}s of one sender, with the delivered count each got. */
     static final class DedupWindow {
-        private final LinkedHashMap<String, Integer> seen;
+        private final LinkedHashMap<String, Object> seen;
 
         DedupWindow(int size) {
             this.seen = new LinkedHashMap<>(64, 0.75f, false) {
                 @Override
-                protected boolean removeEldestEntry(Map.Entry<String, Integer> eldest) {
+                protected boolean removeEldestEntry(Map.Entry<String, Object> eldest) {
                     return size() > size;
                 }
             };
         }
 
-        synchronized Integer get(String mid) {
+        /** The delivered count, the pending {@link AckTracker}, or null when not seen. */
+        synchronized Object get(String mid) {
             return seen.get(mid);
         }
 
-        synchronized void put(String mid, int delivered) {
-            seen.put(mid, delivered);
+        synchronized void put(String mid, Object deliveredOrPending) {
+            seen.put(mid, deliveredOrPending);
         }
     }
 }

@@ -33,7 +33,13 @@ final class ClientSession {
     private static final Logger LOG = LoggerFactory.getLogger(ClientSession.class);
     private static final int DRAIN_BATCH = 4096;
 
-    private record Delivery(ByteBuf frame, boolean latest, String key) {
+    private record Delivery(ByteBuf frame, boolean latest, String key, Outcome outcome) {
+    }
+
+    /** Told whether one delivery was written to the receiver's socket (for acknowledged publishes). */
+    @FunctionalInterface
+    interface Outcome {
+        void written(boolean success);
     }
 
     private final Channel channel;
@@ -44,7 +50,7 @@ final class ClientSession {
     private final Queue<Delivery> inbox = PlatformDependent.newMpscQueue();
     private final AtomicBoolean drainScheduled = new AtomicBoolean();
     private final Runnable drainTask = this::drain;
-    private final Map<String, ByteBuf> conflated = new LinkedHashMap<>();
+    private final Map<String, Delivery> conflated = new LinkedHashMap<>();
     /** Types this client defined or published (event-loop confined). */
     final Set<String> publishedTypes = new HashSet<>();
     /** Queries of this client awaiting a reply: qid to the names they were delivered to. */
@@ -89,7 +95,7 @@ final class ClientSession {
      * Hands a framed message (ownership passes) to this client from any thread. Returns false when the
      * client is going away and the message was dropped.
      */
-    boolean deliver(ByteBuf frame, boolean latest, String type, String from) {
+    boolean deliver(ByteBuf frame, boolean latest, String type, String from, Outcome outcome) {
         if (closing) {
             frame.release();
             return false;
@@ -97,9 +103,9 @@ final class ClientSession {
         EventLoop loop = channel.eventLoop();
         String key = latest ? type + '\u0000' + from : null;
         if (loop.inEventLoop()) {
-            write(frame, latest, key);
+            write(frame, latest, key, outcome);
         } else {
-            inbox.offer(new Delivery(frame, latest, key));
+            inbox.offer(new Delivery(frame, latest, key, outcome));
             if (!drainScheduled.getAndSet(true)) {
                 loop.execute(drainTask);
             }
@@ -112,7 +118,7 @@ final class ClientSession {
         Delivery d;
         int n = 0;
         while ((d = inbox.poll()) != null) {
-            write(d.frame(), d.latest(), d.key());
+            write(d.frame(), d.latest(), d.key(), d.outcome());
             if (++n == DRAIN_BATCH && !inbox.isEmpty()) {
                 if (!drainScheduled.getAndSet(true)) {
                     channel.eventLoop().execute(drainTask);
@@ -123,37 +129,52 @@ final class ClientSession {
         flushIfNeeded();
     }
 
-    private void write(ByteBuf frame, boolean latest, String key) {
+    private void write(ByteBuf frame, boolean latest, String key, Outcome outcome) {
         if (closing) {
-            frame.release();
+            dropped(frame, outcome);
             return;
         }
         if (!channel.isWritable()) {
             if (latest) {
-                ByteBuf old = conflated.put(key, frame);
+                Delivery old = conflated.put(key, new Delivery(frame, true, key, outcome));
                 if (old != null) {
-                    old.release();
+                    dropped(old.frame(), old.outcome());
                     metrics.drops.increment();
                 }
                 return;
             }
             if (pendingOutboundBytes() > maxOutbound) {
-                frame.release();
+                dropped(frame, outcome);
                 slowConsumer();
                 return;
             }
         } else if (!conflated.isEmpty()) {
             writeConflated();
         }
-        channel.write(frame, channel.voidPromise());
-        metrics.msgsOut.increment();
+        writeOne(frame, outcome);
         markFlush();
     }
 
+    private void writeOne(ByteBuf frame, Outcome outcome) {
+        if (outcome == null) {
+            channel.write(frame, channel.voidPromise());
+        } else {
+            channel.write(frame).addListener(f -> outcome.written(f.isSuccess()));
+        }
+        metrics.msgsOut.increment();
+    }
+
+    private static void dropped(ByteBuf frame, Outcome outcome) {
+        frame.release();
+        if (outcome != null) {
+            outcome.written(false);
+        }
+    }
+
     private void writeConflated() {
-        for (Iterator<ByteBuf> it = conflated.values().iterator(); it.hasNext(); ) {
-            channel.write(it.next(), channel.voidPromise());
-            metrics.msgsOut.increment();
+        for (Iterator<Delivery> it = conflated.values().iterator(); it.hasNext(); ) {
+            Delivery d = it.next();
+            writeOne(d.frame(), d.outcome());
             it.remove();
         }
         markFlush();
@@ -217,11 +238,11 @@ final class ClientSession {
     }
 
     private void releaseQueued() {
-        conflated.values().forEach(ByteBuf::release);
+        conflated.values().forEach(d -> dropped(d.frame(), d.outcome()));
         conflated.clear();
         Delivery d;
         while ((d = inbox.poll()) != null) {
-            d.frame().release();
+            dropped(d.frame(), d.outcome());
         }
     }
 
