@@ -250,6 +250,7 @@ class BrokerProtocolTest {
         RawClient viewer = client("web/viewer");
         nav.send("{\"op\":\"define\",\"type\":\"robot_pose\",\"latest\":true,\"doc\":\"where the robot is\","
                 + "\"schema\":{\"fields\":{\"x\":\"number\"}}}");
+        nav.barrier();
         sub(viewer, "s", "robot_*", "");
         viewer.send("{\"op\":\"catalog\",\"qid\":\"c1\"}");
         JsonNode c = viewer.receive("catalog");
