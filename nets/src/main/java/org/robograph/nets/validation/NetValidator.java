@@ -7,6 +7,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 import java.util.Set;
+import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import java.util.stream.Collectors;
 
@@ -36,6 +37,10 @@ import org.robograph.nets.model.Variable;
  */
 public final class NetValidator {
     private static final Pattern IDENTIFIER = Pattern.compile("[A-Za-z_][A-Za-z0-9_]*");
+    /** Reflective members: the sandbox refuses them when evaluating; validation refuses them up front. */
+    private static final Pattern REFLECTION = Pattern.compile("\\.\\s*(getClass|class|forName|getMethods?|getDeclaredMethods?"
+            + "|getFields?|getDeclaredFields?|getConstructors?|getDeclaredConstructors?|newInstance|invoke|getClassLoader"
+            + "|getRuntime|exec|getModule|getProtectionDomain)\\b");
 
     private final PetriNet net;
     private final DeclaredNames declared;
@@ -257,11 +262,40 @@ public final class NetValidator {
 
     /** Reports the problems of one expression; true when it has none. */
     private boolean checkExpr(Element e, String what, Expr expr, DeclaredNames names) {
-        List<ExpressionProblem> found = ExpressionEngine.shared().check(expr.source(), names);
+        List<ExpressionProblem> found = new ArrayList<>(ExpressionEngine.shared().check(expr.source(), names));
+        Matcher m = REFLECTION.matcher(withoutStringLiterals(expr.source()));
+        while (m.find()) {
+            found.add(new ExpressionProblem(m.start(1) + 1,
+                    "access to Java classes is not allowed ('" + m.group(1) + "')"));
+        }
         for (ExpressionProblem p : found) {
             e.problem(what + ": " + p.message() + " (column " + p.column() + ")");
         }
         return found.isEmpty();
+    }
+
+    /** The source with the contents of string literals blanked, so that columns stay where they were. */
+    private static String withoutStringLiterals(String source) {
+        StringBuilder b = new StringBuilder(source);
+        char quote = 0;
+        for (int i = 0; i < b.length(); i++) {
+            char c = b.charAt(i);
+            if (quote == 0) {
+                if (c == '\'' || c == '"') {
+                    quote = c;
+                }
+            } else if (c == '\\') {
+                b.setCharAt(i, ' ');
+                if (i + 1 < b.length()) {
+                    b.setCharAt(++i, ' ');
+                }
+            } else if (c == quote) {
+                quote = 0;
+            } else {
+                b.setCharAt(i, ' ');
+            }
+        }
+        return b.toString();
     }
 
     private void checkArcs() {

@@ -3,7 +3,6 @@ package org.robograph.nets.xml;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.UncheckedIOException;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -39,7 +38,7 @@ public final class NetReader {
             if (size > MAX_FILE_BYTES) {
                 throw tooLarge(source);
             }
-            return read(Files.readAllBytes(file), source);
+            return read(SecureXml.Input.of(Files.readAllBytes(file)), source);
         } catch (IOException e) {
             throw new UncheckedIOException("cannot read " + source + ": " + e.getMessage(), e);
         }
@@ -49,7 +48,7 @@ public final class NetReader {
         if (xml.length() > MAX_FILE_BYTES) {
             throw tooLarge(sourceName);
         }
-        return read(xml.getBytes(StandardCharsets.UTF_8), sourceName);
+        return read(SecureXml.Input.of(xml), sourceName);
     }
 
     /** Reads at most {@link #MAX_FILE_BYTES} from {@code in} (which the caller closes). */
@@ -59,7 +58,7 @@ public final class NetReader {
             if (bytes.length > MAX_FILE_BYTES) {
                 throw tooLarge(sourceName);
             }
-            return read(bytes, sourceName);
+            return read(SecureXml.Input.of(bytes), sourceName);
         } catch (IOException e) {
             throw new UncheckedIOException("cannot read " + sourceName + ": " + e.getMessage(), e);
         }
@@ -70,7 +69,7 @@ public final class NetReader {
                 "file is larger than " + (MAX_FILE_BYTES >> 20) + " MiB; refused")));
     }
 
-    private static PetriNet read(byte[] xml, String source) {
+    private static PetriNet read(SecureXml.Input xml, String source) {
         XmlNode root;
         try {
             root = SecureXml.parse(xml);

@@ -3,6 +3,7 @@ package org.robograph.nets.xml;
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
 import java.io.InputStream;
+import java.io.StringReader;
 import java.net.URL;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
@@ -96,12 +97,25 @@ final class SecureXml {
         }
     }
 
-    private static XMLStreamReader open(byte[] xml) throws XMLStreamException {
-        return FACTORY.getXMLInputFactory().createXMLStreamReader(new ByteArrayInputStream(xml));
+    /** A document as bytes (its encoding declared or detected) or as text (already decoded). */
+    record Input(byte[] bytes, String text) {
+        static Input of(byte[] bytes) {
+            return new Input(bytes, null);
+        }
+
+        static Input of(String text) {
+            return new Input(null, text);
+        }
+    }
+
+    private static XMLStreamReader open(Input xml) throws XMLStreamException {
+        return xml.text() != null
+                ? FACTORY.getXMLInputFactory().createXMLStreamReader(new StringReader(xml.text()))
+                : FACTORY.getXMLInputFactory().createXMLStreamReader(new ByteArrayInputStream(xml.bytes()));
     }
 
     /** Parses {@code xml} into a tree of elements with their start positions. */
-    static XmlNode parse(byte[] xml) throws FatalProblem {
+    static XmlNode parse(Input xml) throws FatalProblem {
         XMLStreamReader r = null;
         try {
             r = open(xml);
@@ -205,7 +219,7 @@ final class SecureXml {
     }
 
     /** Every violation of the format's XSD, in document order. */
-    static List<SchemaProblem> schemaProblems(byte[] xml) {
+    static List<SchemaProblem> schemaProblems(Input xml) {
         List<SchemaProblem> found = new ArrayList<>();
         XMLStreamReader r = null;
         try {

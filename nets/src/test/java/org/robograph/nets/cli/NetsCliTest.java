@@ -46,7 +46,7 @@ class NetsCliTest {
     @Test
     void validateOfTheBrokenFolderReportsEveryFile() {
         assertThat(run("validate", "src/test/resources/broken")).isEqualTo(1);
-        assertThat(err.toString().lines().filter(l -> l.matches(".*\\.net\\.xml:\\d+:\\d+: .*"))).hasSize(33);
+        assertThat(err.toString().lines().filter(l -> l.matches(".*\\.net\\.xml:\\d+:\\d+: .*"))).hasSize(34);
     }
 
     @Test

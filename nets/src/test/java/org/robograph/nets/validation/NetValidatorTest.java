@@ -59,4 +59,14 @@ class NetValidatorTest {
         assertThat(NetValidator.validate(PetriNet.builder("EMPTY").build()))
                 .containsExactly(new NetProblem(ElementRef.net("EMPTY"), "net 'EMPTY' has no place"));
     }
+
+    @Test
+    void reflectionOutsideStringLiteralsIsRefused() {
+        PetriNet net = PetriNet.builder("R")
+                .markedPlace("p", new Action.LogMessage(Expr.of("'.getClass()' + sender.getClass()")))
+                .build();
+
+        assertThat(NetValidator.validate(net)).extracting(NetProblem::message).containsExactly(
+                "place 'p': log: access to Java classes is not allowed ('getClass') (column 24)");
+    }
 }

@@ -35,6 +35,7 @@ class BrokenNetsTest {
             duplicate-arc                     | 13 | 5  | arc 'p1->t1': duplicates an earlier arc from 'p1' to 't1'
             duplicate-id-place-and-transition | 8  | 5  | transition 'p2': duplicate id 'p2' (also a place)
             duplicate-place-id                | 5  | 5  | place 'p1': duplicate id 'p1'
+            expression-reaches-java-classes   | 4  | 5  | place 'p1': log: access to Java classes is not allowed ('getClass') (column 5)
             expression-syntax-error           | 8  | 5  | transition 't1': guard: syntax error: parsing error in '&&' (column 8)
             guard-after-actions               | 10 | 7  | transition 't1': 'guard' must come before the actions
             inhibitor-arc-from-transition     | 12 | 5  | arc 't1->p2': an inhibitor arc must go from a place to a transition
@@ -71,7 +72,7 @@ class BrokenNetsTest {
         try (Stream<Path> list = Files.list(BROKEN)) {
             files = list.map(p -> p.getFileName().toString()).filter(n -> n.endsWith(".net.xml")).sorted().toList();
         }
-        assertThat(files).hasSize(33);
+        assertThat(files).hasSize(34);
     }
 
     @Test

@@ -125,4 +125,16 @@ class NetReaderTest {
         assertThat(e.problems()).extracting(SourceProblem::message).containsExactly(
                 "net: wrong namespace: expected xmlns=\"urn:robograph:net:1\" (format version 1), found no namespace");
     }
+
+    @Test
+    void declaredEncodingIsHonouredForBytesAndIgnoredForText() {
+        String xml = "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n<net xmlns=\"urn:robograph:net:1\" name=\"N\">"
+                + "<places><place id=\"p\" name=\"Caf\u00e9\"/></places></net>";
+
+        PetriNet fromText = NetReader.read(xml, "n.net.xml");
+        PetriNet fromBytes = NetReader.read(new ByteArrayInputStream(xml.getBytes(StandardCharsets.ISO_8859_1)), "n");
+
+        assertThat(fromText.place("p").map(Place::name)).contains("Caf\u00e9");
+        assertThat(fromBytes).isEqualTo(fromText);
+    }
 }
