@@ -1,0 +1,198 @@
+package org.robograph.dispatch.log;
+
+import java.io.BufferedReader;
+import java.io.IOException;
+import java.io.Reader;
+import java.io.StringReader;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.function.Consumer;
+import javax.xml.stream.XMLInputFactory;
+import javax.xml.stream.XMLStreamConstants;
+import javax.xml.stream.XMLStreamException;
+import javax.xml.stream.XMLStreamReader;
+import org.robograph.dispatch.runner.Json;
+
+/**
+ * Streams a {@code *.log.xml}, one entry per line, without loading the file. A last line without its
+ * newline that does not parse (a crash while writing) is skipped and reported as truncated, as is a
+ * line cut short before a {@code reopened} marker; any other unreadable line is a problem with its line
+ * number. Works on a file that is still being written.
+ */
+public final class LogReader {
+    private static final XMLInputFactory XML = XMLInputFactory.newFactory();
+
+    static {
+        XML.setProperty(XMLInputFactory.SUPPORT_DTD, false);
+        XML.setProperty(XMLInputFactory.IS_SUPPORTING_EXTERNAL_ENTITIES, false);
+        XML.setProperty(XMLInputFactory.IS_COALESCING, true);
+    }
+
+    /** One line of the log: its element name, attributes and text (a net's XML, a log line). */
+    public record Entry(int line, String element, Map<String, String> attributes, Optional<String> text) {
+        public Optional<String> attr(String name) {
+            return Optional.ofNullable(attributes.get(name));
+        }
+
+        /** An attribute holding JSON ({@code data}, {@code vars}, {@code marking}, {@code result}), read. */
+        public Optional<Object> json(String name) {
+            return attr(name).map(v -> Json.tryRead(v).map(x -> x == Json.NULL ? null : x).orElse(v));
+        }
+    }
+
+    /** What a read found: the header, how many entries, problems with line numbers, and a truncated tail. */
+    public record Result(Map<String, String> header, long entries, List<String> problems, Optional<String> truncated) {
+        public boolean damaged() {
+            return !problems.isEmpty();
+        }
+    }
+
+    private LogReader() {
+    }
+
+    public static Result read(Path file, Consumer<Entry> consumer) throws IOException {
+        try (Reader r = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
+            return read(r, file.toString(), consumer);
+        }
+    }
+
+    public static Result read(Reader source, String name, Consumer<Entry> consumer) throws IOException {
+        BufferedReader in = source instanceof BufferedReader b ? b : new BufferedReader(source);
+        Map<String, String> header = Map.of();
+        List<String> problems = new ArrayList<>();
+        Optional<String> truncated = Optional.empty();
+        long entries = 0;
+        int lineNo = 0;
+        StringBuilder line = new StringBuilder();
+        String pendingBad = null;
+        int pendingBadLine = 0;
+        boolean first = true;
+        while (true) {
+            line.setLength(0);
+            boolean newline = false;
+            int c;
+            while ((c = in.read()) != -1) {
+                if (c == '\n') {
+                    newline = true;
+                    break;
+                }
+                line.append((char) c);
+            }
+            if (c == -1 && line.length() == 0) {
+                break;
+            }
+            lineNo++;
+            String text = line.toString().strip();
+            if (text.isEmpty()) {
+                continue;
+            }
+            if (first) {
+                first = false;
+                try {
+                    header = parseHeader(text);
+                } catch (XMLStreamException | IllegalArgumentException e) {
+                    problems.add(name + ":" + lineNo + ": not a dispatcher log header: " + e.getMessage());
+                    return new Result(Map.of(), 0, problems, Optional.empty());
+                }
+                continue;
+            }
+            Entry entry;
+            try {
+                entry = parse(lineNo, text);
+            } catch (XMLStreamException | IllegalArgumentException e) {
+                if (!newline) {
+                    truncated = Optional.of(name + ":" + lineNo + ": truncated last line (" + text.length()
+                            + " characters) skipped");
+                    break;
+                }
+                if (pendingBad != null) {
+                    problems.add(name + ":" + pendingBadLine + ": unreadable line: " + pendingBad);
+                }
+                pendingBad = e.getMessage();
+                pendingBadLine = lineNo;
+                continue;
+            }
+            if (pendingBad != null) {
+                if (entry.element().equals("reopened")) {
+                    truncated = Optional.of(name + ":" + pendingBadLine + ": line cut short by a crash skipped");
+                } else {
+                    problems.add(name + ":" + pendingBadLine + ": unreadable line: " + pendingBad);
+                }
+                pendingBad = null;
+            }
+            entries++;
+            consumer.accept(entry);
+        }
+        if (pendingBad != null) {
+            problems.add(name + ":" + pendingBadLine + ": unreadable line: " + pendingBad);
+        }
+        if (first) {
+            problems.add(name + ": empty file, no log header");
+        }
+        return new Result(header, entries, problems, truncated);
+    }
+
+    private static Map<String, String> parseHeader(String text) throws XMLStreamException {
+        XMLStreamReader x = XML.createXMLStreamReader(new StringReader(text));
+        try {
+            while (x.hasNext()) {
+                if (x.next() == XMLStreamConstants.START_ELEMENT) {
+                    if (!x.getLocalName().equals(LogFormat.ROOT) || !LogFormat.NAMESPACE.equals(x.getNamespaceURI())) {
+                        throw new IllegalArgumentException("root is " + x.getName() + ", not " + LogFormat.ROOT);
+                    }
+                    return attributes(x);
+                }
+            }
+        } finally {
+            x.close();
+        }
+        throw new IllegalArgumentException("no root element");
+    }
+
+    private static Entry parse(int lineNo, String text) throws XMLStreamException {
+        XMLStreamReader x = XML.createXMLStreamReader(new StringReader(text));
+        try {
+            String element = null;
+            Map<String, String> attrs = Map.of();
+            StringBuilder body = null;
+            int depth = 0;
+            while (x.hasNext()) {
+                int ev = x.next();
+                if (ev == XMLStreamConstants.START_ELEMENT) {
+                    if (depth++ > 0) {
+                        throw new IllegalArgumentException("nested element <" + x.getLocalName() + ">");
+                    }
+                    element = x.getLocalName();
+                    attrs = attributes(x);
+                } else if (ev == XMLStreamConstants.CHARACTERS || ev == XMLStreamConstants.CDATA) {
+                    if (body == null) {
+                        body = new StringBuilder();
+                    }
+                    body.append(x.getText());
+                } else if (ev == XMLStreamConstants.END_ELEMENT) {
+                    depth--;
+                }
+            }
+            if (element == null || depth != 0) {
+                throw new IllegalArgumentException("incomplete element");
+            }
+            return new Entry(lineNo, element, attrs, Optional.ofNullable(body).map(StringBuilder::toString));
+        } finally {
+            x.close();
+        }
+    }
+
+    private static Map<String, String> attributes(XMLStreamReader x) {
+        Map<String, String> m = new LinkedHashMap<>();
+        for (int i = 0; i < x.getAttributeCount(); i++) {
+            m.put(x.getAttributeLocalName(i), x.getAttributeValue(i));
+        }
+        return m;
+    }
+}
