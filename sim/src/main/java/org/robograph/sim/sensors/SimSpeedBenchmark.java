@@ -19,8 +19,9 @@ public final class SimSpeedBenchmark {
         double seconds = args.length > 0 ? Double.parseDouble(args[0]) : 3;
         Result warm = run(1);
         Result r = run(seconds);
-        System.out.printf("sim: %.0f simulated s per wall s (1 robot, 100 Hz steps, 16-sonar ring x 5 rays per step, office world;"
-                + " %d steps in %.2f s; warm-up %.0f)%n", r.ratio(), r.steps, r.wallSeconds, warm.ratio());
+        System.out.printf("sim: %.0f simulated s per wall s, %.0f per CPU s of the stepping thread (1 robot, 100 Hz steps,"
+                + " 16-sonar ring x 5 rays per step, office world; %d steps in %.2f s; warm-up %.0f)%n",
+                r.ratio(), r.cpuRatio(), r.steps, r.wallSeconds, warm.ratio());
     }
 
     /** Simulated vs wall time over about {@code wallSeconds}. */
@@ -31,6 +32,8 @@ public final class SimSpeedBenchmark {
         double dt = 0.01;
         long steps = 0;
         double sink = 0;
+        var threads = java.lang.management.ManagementFactory.getThreadMXBean();
+        long cpuStart = threads.getCurrentThreadCpuTime();
         long start = System.nanoTime();
         long end = start + (long) (wallSeconds * 1e9);
         long now = start;
@@ -47,13 +50,19 @@ public final class SimSpeedBenchmark {
         if (sink == 42.4242) {
             System.out.print("");
         }
-        return new Result(steps, steps * dt, wall);
+        double cpu = (threads.getCurrentThreadCpuTime() - cpuStart) / 1e9;
+        return new Result(steps, steps * dt, wall, cpu);
     }
 
     /** One measurement. */
-    public record Result(long steps, double simulatedSeconds, double wallSeconds) {
+    public record Result(long steps, double simulatedSeconds, double wallSeconds, double cpuSeconds) {
         public double ratio() {
             return simulatedSeconds / wallSeconds;
+        }
+
+        /** Simulated seconds per CPU second: the speed on an idle machine. */
+        public double cpuRatio() {
+            return simulatedSeconds / cpuSeconds;
         }
     }
 }

@@ -55,6 +55,7 @@ public final class SonarRing {
     /** One reading per sensor, metres from the sensor face; infinity for no echo. */
     public double[] read(SimWorld world, Pose pose) {
         double[] out = new double[count];
+        var walls = RayCaster.wallsNear(world, pose.x(), pose.y(), maxRange + mountRadius);
         for (int i = 0; i < count; i++) {
             double axis = pose.heading() + sensorAngle(i);
             double ox = pose.x() + mountRadius * Math.cos(axis);
@@ -62,7 +63,7 @@ public final class SonarRing {
             double best = Double.POSITIVE_INFINITY;
             for (int k = 0; k < raysPerCone; k++) {
                 double offset = raysPerCone == 1 ? 0 : coneAngle * ((double) k / (raysPerCone - 1) - 0.5);
-                best = Math.min(best, RayCaster.cast(world, ox, oy, axis + offset, maxRange, true));
+                best = Math.min(best, RayCaster.cast(world, walls, ox, oy, axis + offset, maxRange, true));
             }
             if (Double.isFinite(best)) {
                 best = Math.max(0, best + noiseSigma * random.nextGaussian());
