@@ -15,6 +15,8 @@ import picocli.CommandLine.Spec;
         subcommands = {
                 ValidateCommand.class,
                 FormatCommand.class,
+                AnalyzeCommand.class,
+                ConvertCommand.class,
                 CommandLine.HelpCommand.class,
         })
 public final class NetsCli implements Runnable {

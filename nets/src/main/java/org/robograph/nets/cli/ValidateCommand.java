@@ -35,7 +35,7 @@ final class ValidateCommand implements Callable<Integer> {
         int invalid = 0;
         for (Path file : files) {
             try {
-                NetReader.read(file);
+                NetReader.check(file).warnings().forEach(w -> err.println(w));
             } catch (NetFormatException e) {
                 invalid++;
                 e.problems().forEach(p -> err.println(p));

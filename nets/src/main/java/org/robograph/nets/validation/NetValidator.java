@@ -65,6 +65,42 @@ public final class NetValidator {
         return List.copyOf(v.problems);
     }
 
+    /**
+     * Things that are legal but probably wrong: a place that can never get a mark (not marked initially
+     * and no transition outputs to it), a transition without input place (always enabled). They do not
+     * make the net invalid.
+     */
+    public static List<NetProblem> warnings(PetriNet net) {
+        Set<String> entered = new HashSet<>();
+        Set<String> withInput = new HashSet<>();
+        Set<String> transitionIds = net.transitions().stream().map(Transition::id).collect(Collectors.toSet());
+        Set<String> placeIds = net.places().stream().map(Place::id).collect(Collectors.toSet());
+        for (Arc arc : net.arcs()) {
+            if (transitionIds.contains(arc.from()) && arc.kind() == ArcKind.NORMAL) {
+                entered.add(arc.to());
+            }
+            if (placeIds.contains(arc.from()) && arc.kind() != ArcKind.INHIBITOR) {
+                withInput.add(arc.to());
+            }
+        }
+        List<NetProblem> warnings = new ArrayList<>();
+        Set<String> seen = new HashSet<>();
+        for (Place p : net.places()) {
+            if (seen.add(p.id()) && !p.marked() && !entered.contains(p.id())) {
+                warnings.add(new NetProblem(ElementRef.place(p.id()), "place '" + p.id()
+                        + "' can never be marked: it is not marked initially and no transition leads to it"));
+            }
+        }
+        seen.clear();
+        for (Transition t : net.transitions()) {
+            if (seen.add(t.id()) && !withInput.contains(t.id())) {
+                warnings.add(new NetProblem(ElementRef.transition(t.id()), "transition '" + t.id()
+                        + "' has no input place: it is always enabled"));
+            }
+        }
+        return List.copyOf(warnings);
+    }
+
     private void checkNet() {
         ElementRef ref = ElementRef.net(net.name());
         if (net.name().isBlank()) {

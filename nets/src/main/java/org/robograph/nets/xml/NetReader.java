@@ -64,12 +64,36 @@ public final class NetReader {
         }
     }
 
+    /** A valid net and the warnings about it (legal, but probably not meant), located like problems. */
+    public record Checked(PetriNet net, List<SourceProblem> warnings) {
+        public Checked {
+            warnings = List.copyOf(warnings);
+        }
+    }
+
+    /** Like {@link #read(Path)}, also returning {@link NetValidator#warnings(PetriNet) warnings}. */
+    public static Checked check(Path file) {
+        String source = file.toString();
+        try {
+            if (Files.size(file) > MAX_FILE_BYTES) {
+                throw tooLarge(source);
+            }
+            return check(SecureXml.Input.of(Files.readAllBytes(file)), source);
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot read " + source + ": " + e.getMessage(), e);
+        }
+    }
+
     private static NetFormatException tooLarge(String source) {
         return new NetFormatException(List.of(new SourceProblem(source, 1, 1,
                 "file is larger than " + (MAX_FILE_BYTES >> 20) + " MiB; refused")));
     }
 
     private static PetriNet read(SecureXml.Input xml, String source) {
+        return check(xml, source).net();
+    }
+
+    private static Checked check(SecureXml.Input xml, String source) {
         XmlNode root;
         try {
             root = SecureXml.parse(xml);
@@ -117,7 +141,12 @@ public final class NetReader {
             problems.sort(Comparator.comparingInt(SourceProblem::line).thenComparingInt(SourceProblem::column));
             throw new NetFormatException(problems);
         }
-        return net;
+        List<SourceProblem> warnings = new ArrayList<>();
+        for (NetProblem w : NetValidator.warnings(net)) {
+            XmlNode at = mapper.locate(w.element(), w.occurrence());
+            warnings.add(new SourceProblem(source, at.line, at.column, "warning: " + w.message()));
+        }
+        return new Checked(net, warnings);
     }
 
     private static long position(int line, int column) {

@@ -108,6 +108,23 @@ class NetsCliTest {
     }
 
     @Test
+    void validatePrintsWarningsButStillSucceeds() throws IOException {
+        Path file = dir.resolve("w.net.xml");
+        Files.writeString(file, """
+                <net xmlns="urn:robograph:net:1" name="W">
+                  <places>
+                    <place id="p" marked="true"/>
+                    <place id="q"/>
+                  </places>
+                </net>
+                """);
+
+        assertThat(run("validate", file.toString())).isZero();
+        assertThat(err.toString()).isEqualTo(file + ":4:5: warning: place 'q' can never be marked: "
+                + "it is not marked initially and no transition leads to it\n");
+    }
+
+    @Test
     void noCommandIsAUsageError() {
         assertThat(run()).isEqualTo(2);
     }

@@ -69,4 +69,14 @@ class NetValidatorTest {
         assertThat(NetValidator.validate(net)).extracting(NetProblem::message).containsExactly(
                 "place 'p': log: access to Java classes is not allowed ('getClass') (column 24)");
     }
+
+    @Test
+    void unreachablePlaceAndSourceTransitionAreWarningsNotErrors() {
+        PetriNet net = PetriNet.builder("W").markedPlace("p").place("q").transition("t").arc("t", "p").build();
+
+        assertThat(NetValidator.validate(net)).isEmpty();
+        assertThat(NetValidator.warnings(net)).extracting(NetProblem::message).containsExactly(
+                "place 'q' can never be marked: it is not marked initially and no transition leads to it",
+                "transition 't' has no input place: it is always enabled");
+    }
 }
