@@ -220,6 +220,11 @@ public final class Dispatcher {
     private void handle(Runnable work) {
         work.run();
         drainLocal();
+        if (!draining) {
+            for (DispatcherListener l : listeners) {
+                l.onSettled(this);
+            }
+        }
     }
 
     private void drainLocal() {
@@ -729,32 +734,57 @@ public final class Dispatcher {
 
     // ---- restoring (journal) ----
 
-    /** Puts back a journalled instance; it resumes (entry actions re-run) once all are back. Loop thread. */
-    NetInstance restore(String id, PetriNet net, TaskInfo task, Map<String, Object> params, Map<String, Object> vars,
-                        long[] marking) {
-        NetInstance i = NetInstance.restore(id, CompiledNet.of(net), task, params, vars, marking, host);
-        noteLoaded(net);
-        instances.put(id, i);
-        return i;
-    }
-
-    void resumeRestored(NetInstance i, Map<String, Double> timers) {
-        subscribeInstance(i);
-        i.resumeRestored(timers);
-        afterStep(i);
-    }
-
-    void suspendRestored(NetInstance i, Map<String, Double> timers) {
-        subscribeInstance(i);
-        i.resumeRestored(timers);
-        afterStep(i);
-        if (!i.isEnded()) {
-            suspendTree(i);
+    /**
+     * Puts back journalled instances (loop thread, before anything else runs): running ones resume (their
+     * timers continue, the entry actions of their marked places run again), suspended ones wait paused,
+     * queued ones wait in the queue. Parents must come before their children.
+     */
+    public void restore(List<Restored> saved, long savedSeq, List<String> suspendedOrder, List<String> queuedOrder) {
+        restoreSeq(savedSeq);
+        List<Runnable> resumes = new ArrayList<>();
+        for (Restored r : saved) {
+            NetInstance i = NetInstance.restore(r.id(), CompiledNet.of(r.net()), r.task(), r.params(), r.vars(),
+                    r.marking(), host);
+            noteLoaded(r.net());
+            instances.put(r.id(), i);
+            switch (r.state()) {
+                case RUNNING -> {
+                    if (r.task().parent().isEmpty() && r.task().mode() == RunMode.SERIAL) {
+                        serial.restoreRunning(i, r.task().priority());
+                    }
+                    resumes.add(() -> {
+                        subscribeInstance(i);
+                        i.resumeRestored(r.timers());
+                        afterStep(i);
+                    });
+                }
+                case SUSPENDED -> {
+                    subscribeInstance(i);
+                    i.restoreSuspended(r.timers());
+                }
+                case QUEUED -> {
+                }
+                default -> instances.remove(r.id());
+            }
         }
+        for (int k = suspendedOrder.size() - 1; k >= 0; k--) {
+            NetInstance i = instances.get(suspendedOrder.get(k));
+            if (i != null && i.task().parent().isEmpty()) {
+                serial.restoreSuspended(i, i.task().priority());
+            }
+        }
+        for (String id : queuedOrder) {
+            NetInstance i = instances.get(id);
+            if (i != null) {
+                serial.restoreQueued(i, i.task().priority());
+            }
+        }
+        resumes.forEach(Runnable::run);
     }
 
-    void startQueued(NetInstance i) {
-        startInstance(i);
+    /** One journalled instance. */
+    public record Restored(String id, PetriNet net, TaskInfo task, InstanceState state, Map<String, Object> params,
+                           Map<String, Object> vars, long[] marking, Map<String, Double> timers) {
     }
 
     // ---- what instances ask ----

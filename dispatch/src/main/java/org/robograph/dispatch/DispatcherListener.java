@@ -30,6 +30,10 @@ public interface DispatcherListener {
     default void onLog(NetInstance instance, String text) {
     }
 
+    /** The loop finished a task and everything it caused: a consistent point (the journal writes here). */
+    default void onSettled(Dispatcher dispatcher) {
+    }
+
     /** A net used for the first time by this dispatcher (per content hash). */
     default void onNetLoaded(PetriNet net, String hash) {
     }

@@ -18,7 +18,7 @@ import org.robograph.nets.model.PetriNet;
 import org.robograph.nets.model.ValueType;
 
 /** NET-FORMAT.md "Dispatcher messages": requests, the serial slot, children, cancel rules, status. */
-class RequestsTest {
+public class RequestsTest {
     /** Publishes {@code working} with its id on entry; ends on {@code done} addressed by id. */
     static final PetriNet WORK = PetriNet.builder("WORK")
             .parameter(Parameter.withDefault("tag", ValueType.STRING, "'w'"))
@@ -26,6 +26,10 @@ class RequestsTest {
             .transition(transition("done", 0, on("done"), "msg.tag == params.tag"))
             .chain("busy", "done", "end")
             .build();
+
+    public static PetriNet workNet() {
+        return WORK;
+    }
 
     static Map<String, Object> serial(String id, int priority) {
         return map("net", "WORK", "id", id, "mode", "serial", "priority", priority, "args", map("tag", id));

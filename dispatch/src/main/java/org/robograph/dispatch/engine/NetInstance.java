@@ -185,10 +185,20 @@ public final class NetInstance implements EvaluationContext {
         timerRemaining.forEach((n, r) -> {
             Timer t = new Timer(Math.max(0, r), host.now());
             t.paused = true;
-            t.remaining = Math.max(0, r);
             timers.put(n, t);
         });
         resume();
+    }
+
+    /** A journalled instance that was suspended: stays suspended with its timers paused. */
+    public void restoreSuspended(Map<String, Double> timerRemaining) {
+        requireState(InstanceState.QUEUED);
+        state = InstanceState.SUSPENDED;
+        timerRemaining.forEach((n, r) -> {
+            Timer t = new Timer(Math.max(0, r), host.now());
+            t.paused = true;
+            timers.put(n, t);
+        });
     }
 
     /** Clause 4 then 5 and 6: handle one event. Ignored unless running. */
