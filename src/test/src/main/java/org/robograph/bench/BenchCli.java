@@ -11,6 +11,7 @@ import picocli.CommandLine.Command;
         description = "Run a benchmark and print its numbers.",
         subcommands = {
             // one line per benchmark target; keep sorted
+            org.robograph.bench.analysis.AnalysisBench.class,
         })
 public final class BenchCli implements Runnable {
     @CommandLine.Spec
