@@ -15,12 +15,13 @@ import java.util.Optional;
  * @param edges            pairs (marking, enabled transition) over the expanded markings, self-loops included
  * @param deadMarkings     markings enabling nothing, proper endings included (the MCC's "deadlock")
  * @param deadlocks        dead markings that are not proper endings, shortest first (at most {@link Analyzer#MAX_WITNESSES})
+ * @param seconds          wall time of the exploration; {@code cpuSeconds} its CPU time
  * @param placeBounds      most tokens seen on each place
  * @param structuralBounds bounds proved by P-invariants, for the places they cover
  */
 public record AnalysisReport(
         String net, String semantics, String abstraction,
-        long states, long edges, boolean complete, String stopReason, double seconds, long memoryBytes,
+        long states, long edges, boolean complete, String stopReason, double seconds, double cpuSeconds, long memoryBytes,
         Optional<Boolean> bounded, Optional<Boolean> safe, Optional<Witness> unsafeWitness, Optional<Witness> unboundedWitness,
         Map<String, Long> placeBounds, long maxTokensPerMarking,
         long deadMarkings, long deadlockCount, List<Witness> deadlocks,

@@ -215,7 +215,7 @@ public final class Analyzer {
         }
         Optional<Boolean> structurallyBounded = covered ? Optional.of(true) : Optional.empty();
         return new AnalysisReport(net.name(), semantics, abstraction,
-                n, g.edgeCount(), complete, stop, g.nanos() / 1e9, g.memoryBytes(),
+                n, g.edgeCount(), complete, stop, g.nanos() / 1e9, g.cpuNanos() / 1e9, g.memoryBytes(),
                 bounded, safe, unsafe, unbounded, placeBounds, maxPerMarking,
                 deadMarkings, deadlockCount, deadlocks,
                 complete ? Optional.of(unseen) : Optional.empty(), quasiLive, live, nonLive,

@@ -26,6 +26,7 @@ public final class ReportFormat {
         m.put("complete", r.complete());
         m.put("stop_reason", r.stopReason().isEmpty() ? null : r.stopReason());
         m.put("seconds", r.seconds());
+        m.put("cpu_seconds", r.cpuSeconds());
         m.put("memory_bytes", r.memoryBytes());
         m.put("bounded", r.bounded().orElse(null));
         m.put("safe", r.safe().orElse(null));

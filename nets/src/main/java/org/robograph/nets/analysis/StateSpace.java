@@ -24,12 +24,12 @@ final class StateSpace {
     private final long maxStates;
 
     private long[][] arena = new long[16][];
-    private int[][] hashes = new int[16][];
     private int[][] parent = new int[16][];
     private int[][] parentTransition = new int[16][];
     private int[][] edgeStart = new int[16][];
     private int statePages;
-    private int[] table;
+    // entry: hash in the high 32 bits, state index + 1 in the low 32 (0 = empty): a probe rarely touches the arena
+    private long[] table;
     private int tableMask;
     private int count;
 
@@ -44,19 +44,30 @@ final class StateSpace {
     private String stopReason = "";
     private int overflowState = NONE;
     private long nanos;
+    private long cpuNanos;
 
     private StateSpace(Semantics semantics, Limits limits) {
         this.semantics = semantics;
         this.words = semantics.words();
         this.maxStates = Math.min(limits.maxStates(), Integer.MAX_VALUE - 1);
+        this.memoryBudget = Math.min(limits.maxMemory(), available(limits.maxMemory()));
+    }
+
+    /** Heap the JVM can still give, with a margin for the analysis passes; collects garbage first if that matters. */
+    private static long available(long wanted) {
         Runtime rt = Runtime.getRuntime();
         long free = rt.maxMemory() - (rt.totalMemory() - rt.freeMemory());
-        this.memoryBudget = Math.min(limits.maxMemory(), (long) (free * 0.85));
+        if (free * 0.8 < wanted) {
+            System.gc();
+            free = rt.maxMemory() - (rt.totalMemory() - rt.freeMemory());
+        }
+        return (long) (free * 0.8);
     }
 
     static StateSpace explore(Semantics semantics, Limits limits) {
         StateSpace s = new StateSpace(semantics, limits);
         long start = System.nanoTime();
+        long cpuStart = threadCpuNanos();
         try {
             s.run();
         } catch (OutOfMemoryError e) {
@@ -66,13 +77,19 @@ final class StateSpace {
             s.edgeCount = s.expanded == 0 ? 0 : s.edgeBegin(s.expanded);
         }
         s.nanos = System.nanoTime() - start;
+        s.cpuNanos = cpuStart < 0 ? s.nanos : threadCpuNanos() - cpuStart;
         return s;
     }
 
+    private static long threadCpuNanos() {
+        var bean = java.lang.management.ManagementFactory.getThreadMXBean();
+        return bean.isCurrentThreadCpuTimeSupported() ? bean.getCurrentThreadCpuTime() : -1;
+    }
+
     private void run() {
-        table = new int[1024];
+        table = new long[1024];
         tableMask = table.length - 1;
-        bytes = table.length * 4L;
+        bytes = table.length * 8L;
         if (!addStatePage() || !addEdgePage()) {
             stop(0, "max-memory is too small for one page of states");
             return;
@@ -150,20 +167,18 @@ final class StateSpace {
     }
 
     private boolean addStatePage() {
-        long pageBytes = (long) PAGE * (8L * words + 16);
+        long pageBytes = (long) PAGE * (8L * words + 12);
         if (!fits(pageBytes)) {
             return false;
         }
         if (statePages == arena.length) {
             int n = arena.length * 2;
             arena = java.util.Arrays.copyOf(arena, n);
-            hashes = java.util.Arrays.copyOf(hashes, n);
             parent = java.util.Arrays.copyOf(parent, n);
             parentTransition = java.util.Arrays.copyOf(parentTransition, n);
             edgeStart = java.util.Arrays.copyOf(edgeStart, n);
         }
         arena[statePages] = new long[PAGE * words];
-        hashes[statePages] = new int[PAGE];
         parent[statePages] = new int[PAGE];
         parentTransition[statePages] = new int[PAGE];
         edgeStart[statePages] = new int[PAGE];
@@ -194,7 +209,7 @@ final class StateSpace {
         }
         // load factor at most 0.7; growing needs the old and the new table at once
         if ((long) count * 10 >= (long) table.length * 7) {
-            if (table.length >= 1 << 30 || !fits(table.length * 8L)) {
+            if (table.length >= 1 << 30 || !fits(table.length * 16L)) {
                 return false;
             }
             rehash(table.length * 2);
@@ -203,16 +218,18 @@ final class StateSpace {
     }
 
     private void rehash(int size) {
-        int[] old = table;
-        table = new int[size];
+        long[] old = table;
+        table = new long[size];
         tableMask = size - 1;
-        bytes += (long) (size - old.length) * 4;
-        for (int i = 0; i < count; i++) {
-            int slot = hashes[i >>> PAGE_BITS][i & PAGE_MASK] & tableMask;
-            while (table[slot] != 0) {
-                slot = (slot + 1) & tableMask;
+        bytes += (long) (size - old.length) * 8;
+        for (long entry : old) {
+            if (entry != 0) {
+                int slot = (int) (entry >>> 32) & tableMask;
+                while (table[slot] != 0) {
+                    slot = (slot + 1) & tableMask;
+                }
+                table[slot] = entry;
             }
-            table[slot] = i + 1;
         }
     }
 
@@ -228,13 +245,15 @@ final class StateSpace {
     private int lookup(long[] m, int h) {
         int slot = h & tableMask;
         while (true) {
-            int entry = table[slot];
+            long entry = table[slot];
             if (entry == 0) {
                 return NONE;
             }
-            int idx = entry - 1;
-            if (hashes[idx >>> PAGE_BITS][idx & PAGE_MASK] == h && equalsAt(idx, m)) {
-                return idx;
+            if ((int) (entry >>> 32) == h) {
+                int idx = (int) entry - 1;
+                if (equalsAt(idx, m)) {
+                    return idx;
+                }
             }
             slot = (slot + 1) & tableMask;
         }
@@ -256,14 +275,13 @@ final class StateSpace {
         int page = idx >>> PAGE_BITS;
         int off = idx & PAGE_MASK;
         System.arraycopy(m, 0, arena[page], off * words, words);
-        hashes[page][off] = h;
         parent[page][off] = from;
         parentTransition[page][off] = transition;
         int slot = h & tableMask;
         while (table[slot] != 0) {
             slot = (slot + 1) & tableMask;
         }
-        table[slot] = idx + 1;
+        table[slot] = ((long) h << 32) | (idx + 1L);
         return idx;
     }
 
@@ -295,6 +313,11 @@ final class StateSpace {
 
     long nanos() {
         return nanos;
+    }
+
+    /** CPU time of the exploring thread (wall time where the JVM cannot measure it). */
+    long cpuNanos() {
+        return cpuNanos;
     }
 
     long memoryBytes() {
