@@ -39,6 +39,13 @@ class MccSamplesTest {
         return Boolean.parseBoolean(s.toLowerCase(java.util.Locale.ROOT));
     }
 
+    private static final java.util.Map<String, AnalysisReport> REPORTS = new java.util.concurrent.ConcurrentHashMap<>();
+
+    /** One analysis per model for all tests (TokenRing's 2046 T-invariants take a second). */
+    private static AnalysisReport analyze(Expected e) {
+        return REPORTS.computeIfAbsent(e.model(), k -> Analyzer.analyzePt(load(e), Analyzer.Options.defaults()));
+    }
+
     private static PtNet load(Expected e) {
         Path file = PnmlSamples.folder().resolve(e.model()).resolve("model.pnml");
         return PnmlReader.read(file).net();
@@ -56,7 +63,7 @@ class MccSamplesTest {
     @ParameterizedTest
     @MethodSource("models")
     void analysisMatchesEveryContestAnswer(Expected e) {
-        AnalysisReport r = Analyzer.analyzePt(load(e), Analyzer.Options.defaults());
+        AnalysisReport r = analyze(e);
         assertThat(r.complete()).isTrue();
         assertThat(r.states()).isEqualTo(e.states());
         assertThat(r.edges()).isEqualTo(e.edges());
@@ -75,7 +82,7 @@ class MccSamplesTest {
     @MethodSource("models")
     void deadlockWitnessesReplayToDeadMarkings(Expected e) {
         PtNet net = load(e);
-        AnalysisReport r = Analyzer.analyzePt(net, Analyzer.Options.defaults());
+        AnalysisReport r = analyze(e);
         assertThat(r.deadlocks()).hasSize((int) Math.min(Analyzer.MAX_WITNESSES, r.deadlockCount()));
         for (Witness w : r.deadlocks()) {
             var reached = PtReplay.replay(net, w.sequence());
@@ -88,9 +95,28 @@ class MccSamplesTest {
     @MethodSource("models")
     void placeInvariantsHoldInEveryReachableMarking(Expected e) {
         PtNet net = load(e);
-        AnalysisReport r = Analyzer.analyzePt(net, Analyzer.Options.defaults());
+        AnalysisReport r = analyze(e);
         assertThat(r.pInvariantsComplete()).isTrue();
         assertThat(r.pInvariants()).isNotEmpty();
         InvariantCheck.assertConstantOverReachableMarkings(net, r.pInvariants());
+    }
+
+    @ParameterizedTest
+    @MethodSource("models")
+    void transitionInvariantsAreSemiPositiveSolutionsOfCxEqualsZero(Expected e) {
+        PtNet net = load(e);
+        AnalysisReport r = analyze(e);
+        assertThat(r.tInvariantsComplete()).isTrue();
+        long[][] c = Invariants.incidence(net);
+        for (java.util.Map<String, Long> x : r.tInvariants()) {
+            assertThat(x.values()).allMatch(v -> v > 0);
+            for (long[] row : c) {
+                long sum = 0;
+                for (int t = 0; t < row.length; t++) {
+                    sum += row[t] * x.getOrDefault(net.transitions().get(t).id(), 0L);
+                }
+                assertThat(sum).isZero();
+            }
+        }
     }
 }
