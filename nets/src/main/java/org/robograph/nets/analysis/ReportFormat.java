@@ -97,7 +97,11 @@ public final class ReportFormat {
         line(b, "live", r.live());
         r.nonLiveTransitions().filter(l -> !l.isEmpty() && l.size() <= 20)
                 .ifPresent(l -> b.append("    not live: ").append(l).append('\n'));
-        line(b, "proper ending always reachable", r.properEndingAlwaysReachable());
+        if (r.properEndingAlwaysReachable().isEmpty() && r.complete()) {
+            b.append("  proper ending always reachable: not applicable (a plain P/T net has no proper ending)\n");
+        } else {
+            line(b, "proper ending always reachable", r.properEndingAlwaysReachable());
+        }
         r.noEndingWitness().ifPresent(w -> b.append("    no proper ending reachable from ").append(witnessText(w)).append('\n'));
         line(b, "stable marking", r.stableMarking());
         r.stablePlaces().filter(l -> !l.isEmpty()).ifPresent(l -> b.append("    constant places: ").append(l).append('\n'));
