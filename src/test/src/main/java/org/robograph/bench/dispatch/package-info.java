@@ -1,0 +1,2 @@
+/** {@code ./robograph bench dispatch}: JMH benchmarks of the net interpreter and dispatcher. */
+package org.robograph.bench.dispatch;
