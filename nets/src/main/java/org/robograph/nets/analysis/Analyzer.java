@@ -109,10 +109,22 @@ public final class Analyzer {
         long deadMarkings = 0;
         long deadlockCount = 0;
         List<Witness> deadlocks = new ArrayList<>();
+        boolean binary = sem instanceof BinarySemantics;
+        long[] orAll = new long[sem.words()];
+        long[] andAll = new long[sem.words()];
+        java.util.Arrays.fill(andAll, -1L);
         for (int s = 0; s < n; s++) {
             g.marking(s, m);
             long sum = 0;
-            for (int p = 0; p < pc; p++) {
+            if (binary) {
+                // one mark per place: bounds and constancy from word operations, not place by place
+                for (int w = 0; w < m.length; w++) {
+                    orAll[w] |= m[w];
+                    andAll[w] &= m[w];
+                    sum += Long.bitCount(m[w]);
+                }
+            }
+            for (int p = 0; p < (binary ? 0 : pc); p++) {
                 long k = sem.tokens(m, p);
                 sum += k;
                 if (k > max[p]) {
@@ -142,6 +154,12 @@ public final class Analyzer {
                         }
                     }
                 }
+            }
+        }
+        if (binary && n > 0) {
+            for (int p = 0; p < pc; p++) {
+                max[p] = (orAll[p >>> 6] >>> p) & 1L;
+                min[p] = (andAll[p >>> 6] >>> p) & 1L;
             }
         }
         boolean complete = g.complete();
