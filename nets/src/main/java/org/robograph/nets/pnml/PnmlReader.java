@@ -129,6 +129,9 @@ public final class PnmlReader {
         private void place(XmlElement e) {
             String id = ToolSpecific.required(e, "id", problems);
             long initial = e.label("initialMarking").map(t -> number(t, e, "initial marking")).orElse(0L);
+            if (initial < 0) {
+                problems.add("line " + e.line + ": place '" + id + "' has a negative initial marking " + initial);
+            }
             Optional<XmlElement> tool = ToolSpecific.find(e);
             boolean isFinal = tool.flatMap(t -> t.child("final")).isPresent();
             places.add(new PtNet.Place(id, e.label("name").orElse(id), Math.max(0, initial), isFinal, position(e)));
@@ -166,6 +169,15 @@ public final class PnmlReader {
                 }
                 List<Position> points = new ArrayList<>();
                 for (XmlElement p : tool.get().children("point")) {
+                    points.add(new Position(coordinate(p, "x"), coordinate(p, "y")));
+                }
+                if (!points.isEmpty()) {
+                    arcPoints.put(id, points);
+                }
+            } else {
+                // another tool's bend points, in standard PNML graphics
+                List<Position> points = new ArrayList<>();
+                for (XmlElement p : e.child("graphics").map(g -> g.children("position")).orElse(List.of())) {
                     points.add(new Position(coordinate(p, "x"), coordinate(p, "y")));
                 }
                 if (!points.isEmpty()) {

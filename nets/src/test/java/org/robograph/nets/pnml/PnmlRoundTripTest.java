@@ -140,4 +140,30 @@ class PnmlRoundTripTest {
         assertThatThrownBy(() -> parse(xml)).isInstanceOf(PnmlException.class)
                 .hasMessageContaining("arc 'a' refers to unknown node 'nowhere'");
     }
+
+    @Test
+    void otherToolsBendPointsAndPositionsAreRead() {
+        String xml = """
+                <pnml xmlns="http://www.pnml.org/version-2009/grammar/pnml">
+                  <net id="n" type="http://www.pnml.org/version-2009/grammar/ptnet"><page id="g">
+                    <place id="p"><graphics><position x="10" y="20.5"/></graphics></place>
+                    <transition id="t"><name><text>Tee</text></name></transition>
+                    <arc id="a" source="p" target="t"><graphics><position x="5" y="6"/></graphics></arc>
+                  </page></net></pnml>""";
+        PetriNet net = parse(xml).toPetriNet();
+        assertThat(net.places().get(0).position()).contains(new Position(10, 20.5));
+        assertThat(net.transitions().get(0).name()).isEqualTo("Tee");
+        assertThat(net.arcs().get(0).points()).containsExactly(new Position(5, 6));
+    }
+
+    @Test
+    void negativeInitialMarkingsAreReported() {
+        String xml = """
+                <pnml xmlns="http://www.pnml.org/version-2009/grammar/pnml">
+                  <net id="n" type="http://www.pnml.org/version-2009/grammar/ptnet"><page id="g">
+                    <place id="p"><initialMarking><text>-2</text></initialMarking></place>
+                  </page></net></pnml>""";
+        assertThatThrownBy(() -> parse(xml)).isInstanceOf(PnmlException.class)
+                .hasMessageContaining("negative initial marking -2");
+    }
 }
