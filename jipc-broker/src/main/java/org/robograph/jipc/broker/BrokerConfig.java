@@ -24,7 +24,7 @@ import java.util.Optional;
  * @param maxOutbound     outbound bytes above which a consumer is disconnected with {@code slow_consumer}
  * @param dedupWindow     how many recent {@code mid}s per sender are remembered to drop duplicates
  * @param maxErrors       consecutive bad frames after which a connection is closed
- * @param ioThreads       Netty worker threads; 0 means the number of cores
+ * @param ioThreads       Netty worker threads; 0 means half the cores (at least one)
  */
 public record BrokerConfig(int port, String bind, Optional<AclPolicy> acl, Optional<SslContext> tls, boolean insecure,
                            int maxFrame, int maxSubscriptions, Duration idleTimeout, Duration helloTimeout,

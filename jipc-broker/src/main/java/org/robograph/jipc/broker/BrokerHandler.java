@@ -33,6 +33,7 @@ final class BrokerHandler extends ChannelInboundHandlerAdapter {
     private ClientSession session;
     private int consecutiveErrors;
     private ScheduledFuture<?> helloTimeout;
+    private boolean closing;
 
     BrokerHandler(Broker broker) {
         this.broker = broker;
@@ -54,6 +55,9 @@ final class BrokerHandler extends ChannelInboundHandlerAdapter {
 
     @Override
     public void channelRead(ChannelHandlerContext ctx, Object msg) {
+        if (closing) {
+            return;
+        }
         if (msg instanceof MalformedFrame bad) {
             malformed(ctx, bad.problem());
             return;
@@ -120,6 +124,10 @@ final class BrokerHandler extends ChannelInboundHandlerAdapter {
     }
 
     private void closeWith(ChannelHandlerContext ctx, String code, String message, String ref) {
+        if (closing) {
+            return;
+        }
+        closing = true;
         if (session != null) {
             session.closed();
         }

@@ -7,18 +7,15 @@ import io.netty.handler.timeout.IdleStateHandler;
 import org.robograph.jipc.broker.acl.AclHandler;
 import org.robograph.jipc.protocol.FrameDecoder;
 import org.robograph.jipc.protocol.FrameEncoder;
-import org.robograph.jipc.protocol.OpDecoder;
 import org.robograph.jipc.protocol.OpParser;
 
 import java.util.concurrent.TimeUnit;
 
 /**
  * The broker's pipeline, top (network) to bottom (behaviour):
- * TLS, idle timeout, length-prefixed framing, JSON ops, access control, the broker.
+ * TLS, idle timeout, length-prefixed framing parsed into ops, frame encoder, access control, the broker.
  */
 final class BrokerInitializer extends ChannelInitializer<SocketChannel> {
-    private static final OpDecoder OPS = new OpDecoder(OpParser.CLIENT_FRAMES);
-
     private final Broker broker;
     private final AclHandler acl;
 
@@ -33,9 +30,8 @@ final class BrokerInitializer extends ChannelInitializer<SocketChannel> {
         ChannelPipeline p = ch.pipeline();
         c.tls().ifPresent(tls -> p.addLast("tls", tls.newHandler(ch.alloc())));
         p.addLast("idle", new IdleStateHandler(c.idleTimeout().toMillis(), 0, 0, TimeUnit.MILLISECONDS));
-        p.addLast("frames", new FrameDecoder(c.maxFrame()));
+        p.addLast("frames", new FrameDecoder(c.maxFrame(), OpParser.CLIENT_FRAMES));
         p.addLast("encoder", FrameEncoder.INSTANCE);
-        p.addLast("ops", OPS);
         if (acl != null) {
             p.addLast("acl", acl);
         }

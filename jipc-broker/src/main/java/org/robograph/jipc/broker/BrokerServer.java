@@ -54,7 +54,8 @@ public final class BrokerServer implements AutoCloseable {
     private void bind(InetSocketAddress address) throws InterruptedException {
         boss = new MultiThreadIoEventLoopGroup(1, new DefaultThreadFactory("jipc-accept", true),
                 NioIoHandler.newFactory());
-        int threads = config.ioThreads() > 0 ? config.ioThreads() : Runtime.getRuntime().availableProcessors();
+        int threads = config.ioThreads() > 0 ? config.ioThreads()
+                : Math.max(1, Runtime.getRuntime().availableProcessors() / 2);
         workers = new MultiThreadIoEventLoopGroup(threads, new DefaultThreadFactory("jipc-io", true),
                 NioIoHandler.newFactory());
         AclHandler acl = config.acl().map(policy -> new AclHandler(policy, AccessRule.BY_PERMISSIONS,

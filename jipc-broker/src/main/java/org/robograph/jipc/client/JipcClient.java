@@ -33,7 +33,6 @@ import org.robograph.jipc.protocol.Id;
 import org.robograph.jipc.protocol.Json;
 import org.robograph.jipc.protocol.MalformedFrame;
 import org.robograph.jipc.protocol.NamePattern;
-import org.robograph.jipc.protocol.OpDecoder;
 import org.robograph.jipc.protocol.OpParser;
 import org.robograph.jipc.protocol.RawJson;
 import org.robograph.jipc.protocol.Schema;
@@ -59,10 +58,10 @@ import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.Executor;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
-import java.util.concurrent.Semaphore;
 import java.util.concurrent.ThreadLocalRandom;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.function.Consumer;
 
@@ -86,7 +85,6 @@ import java.util.function.Consumer;
  */
 public final class JipcClient implements AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(JipcClient.class);
-    private static final OpDecoder OPS = new OpDecoder(OpParser.SERVER_FRAMES);
     private static volatile EventLoopGroup sharedGroup;
 
     private final String host;
@@ -112,8 +110,10 @@ public final class JipcClient implements AutoCloseable {
     private final Map<String, CompletableFuture<List<ServerFrame.CatalogEntry>>> catalogs = new ConcurrentHashMap<>();
     private final List<ConnectionStateListener> stateListeners = new CopyOnWriteArrayList<>();
     private final List<Consumer<JipcException>> errorListeners = new CopyOnWriteArrayList<>();
-    private final Queue<ByteBuf> outgoing = PlatformDependent.newMpscQueue();
-    private final Semaphore outboxCapacity;
+    private final Queue<Object> outgoing = PlatformDependent.newMpscQueue();
+    private final AtomicInteger queued = new AtomicInteger();
+    private final Object space = new Object();
+    private volatile boolean waitingForSpace;
     private final int outboxSize;
     private final AtomicBoolean drainScheduled = new AtomicBoolean();
     private final SerialInbox inbox;
@@ -161,7 +161,6 @@ public final class JipcClient implements AutoCloseable {
         this.maxBackoff = b.maxBackoff;
         this.sendTimeout = b.sendTimeout;
         this.outboxSize = b.outbox;
-        this.outboxCapacity = new Semaphore(b.outbox);
         this.dedupPerSender = b.dedupPerSender;
         this.inbox = new SerialInbox(handlerExecutor);
         this.dedup = new Dedup(dedupPerSender);
@@ -228,7 +227,7 @@ public final class JipcClient implements AutoCloseable {
         synchronized (lock) {
             definitions.put(type, d);
         }
-        send(encode(d), false);
+        send(d, false);
     }
 
     /** Publishes fire-and-forget, unaddressed. */
@@ -238,7 +237,20 @@ public final class JipcClient implements AutoCloseable {
 
     /** Publishes fire-and-forget. */
     public void publish(Publication p) {
-        send(encode(new ClientFrame.Pub(p.type(), data(p.data()), to(p.to()), Optional.empty(), false)), true);
+        send(new ClientFrame.Pub(p.type(), data(p.data()), to(p.to()), Optional.empty(), false), true);
+    }
+
+    /**
+     * Publishes fire-and-forget with {@code data} already written as JSON text (one object), e.g. when
+     * forwarding. {@code to} may be null.
+     */
+    public void publishJson(String type, String to, String jsonObject) {
+        String trimmed = jsonObject.strip();
+        if (!trimmed.startsWith("{") || !trimmed.endsWith("}")) {
+            throw new IllegalArgumentException("data must be one JSON object");
+        }
+        send(new ClientFrame.Pub(type, RawJson.of(trimmed), to(Optional.ofNullable(to)), Optional.empty(),
+                false), true);
     }
 
     /** Publishes with acknowledgement, unaddressed: the future gives the number of receivers. */
@@ -254,15 +266,17 @@ public final class JipcClient implements AutoCloseable {
     public CompletableFuture<Integer> publishAcked(Publication p) {
         String mid = midPrefix + counter.incrementAndGet();
         ClientFrame.Pub pub = new ClientFrame.Pub(p.type(), data(p.data()), to(p.to()), Optional.of(Id.of(mid)), true);
-        ByteBuf buf = encode(pub);
+        ByteBuf buf = Unpooled.buffer(pub.data().length() + 128);
+        FrameWriter.write(pub, buf);
         byte[] copy = new byte[buf.readableBytes()];
         buf.getBytes(buf.readerIndex(), copy);
+        buf.release();
         CompletableFuture<Integer> f = new CompletableFuture<>();
         synchronized (lock) {
             unacked.put(mid, new PendingAck(copy, f));
         }
         try {
-            send(buf, true);
+            send(pub, true);
         } catch (RuntimeException e) {
             synchronized (lock) {
                 unacked.remove(mid);
@@ -289,7 +303,7 @@ public final class JipcClient implements AutoCloseable {
         LocalSub sub = new LocalSub(sid, TypePattern.parse(typePattern),
                 fromPattern == null ? Optional.empty() : Optional.of(NamePattern.parse(fromPattern)), self, handler);
         subscriptions.put(sid, sub);
-        send(encode(sub.frame()), false);
+        send(sub.frame(), false);
         return new Subscription() {
             private final AtomicBoolean done = new AtomicBoolean();
 
@@ -301,7 +315,7 @@ public final class JipcClient implements AutoCloseable {
             @Override
             public void close() {
                 if (done.compareAndSet(false, true) && subscriptions.remove(sid) != null && !closed) {
-                    send(encode(new ClientFrame.Unsub(sid)), false);
+                    send(new ClientFrame.Unsub(sid), false);
                 }
             }
         };
@@ -328,7 +342,7 @@ public final class JipcClient implements AutoCloseable {
         String qid = query.qid().orElseThrow(() -> new IllegalArgumentException("not a query: " + query));
         Id id = query.frame().qid().orElseThrow();
         Objects.requireNonNull(qid);
-        send(encode(new ClientFrame.Reply(id, query.from(), data(data))), true);
+        send(new ClientFrame.Reply(id, query.from(), data(data)), true);
     }
 
     /**
@@ -342,7 +356,7 @@ public final class JipcClient implements AutoCloseable {
         queries.put(qid, f);
         f.orTimeout(timeout.toMillis(), TimeUnit.MILLISECONDS).whenComplete((r, e) -> queries.remove(qid));
         try {
-            send(encode(new ClientFrame.Query(type, data(data), to(Optional.ofNullable(to)), Id.of(qid))), true);
+            send(new ClientFrame.Query(type, data(data), to(Optional.ofNullable(to)), Id.of(qid)), true);
         } catch (RuntimeException e) {
             queries.remove(qid);
             throw e;
@@ -356,7 +370,7 @@ public final class JipcClient implements AutoCloseable {
         CompletableFuture<List<ServerFrame.CatalogEntry>> f = new CompletableFuture<>();
         catalogs.put(qid, f);
         f.orTimeout(30, TimeUnit.SECONDS).whenComplete((r, e) -> catalogs.remove(qid));
-        send(encode(new ClientFrame.Catalog(Id.of(qid))), false);
+        send(new ClientFrame.Catalog(Id.of(qid)), false);
         return f;
     }
 
@@ -376,7 +390,7 @@ public final class JipcClient implements AutoCloseable {
 
     /** Frames waiting to be written (in the outbox while disconnected). */
     public int pendingFrames() {
-        return outboxSize - outboxCapacity.availablePermits();
+        return queued.get();
     }
 
     /** Stops reconnecting, fails pending futures with {@code closed} and closes the connection. */
@@ -397,10 +411,7 @@ public final class JipcClient implements AutoCloseable {
         }
         JipcException ex = new JipcException(JipcException.CLOSED, "client closed", null);
         failPending(ex, true);
-        ByteBuf b;
-        while ((b = outgoing.poll()) != null) {
-            b.release();
-        }
+        outgoing.clear();
         firstConnect.completeExceptionally(ex);
         setState(ConnectionState.CLOSED, null);
         if (ownExecutor != null) {
@@ -422,28 +433,14 @@ public final class JipcClient implements AutoCloseable {
         return to.map(NamePattern::parse);
     }
 
-    private static ByteBuf encode(Frame f) {
-        ByteBuf buf = PooledByteBufAllocator.DEFAULT.ioBuffer(256);
-        FrameWriter.write(f, buf);
-        return buf;
-    }
-
-    private void send(ByteBuf frame, boolean mayBlock) {
+    /** Queues a frame; it is encoded by the I/O thread (pooled buffers there are cheapest). */
+    private void send(Frame frame, boolean mayBlock) {
         if (closed) {
-            frame.release();
             throw new JipcException(JipcException.CLOSED, "client is closed", null);
         }
-        if (!outboxCapacity.tryAcquire()) {
-            boolean ok = false;
-            if (mayBlock && active != null) {
-                try {
-                    ok = outboxCapacity.tryAcquire(sendTimeout.toMillis(), TimeUnit.MILLISECONDS);
-                } catch (InterruptedException e) {
-                    Thread.currentThread().interrupt();
-                }
-            }
-            if (!ok) {
-                frame.release();
+        while (queued.incrementAndGet() > outboxSize) {
+            queued.decrementAndGet();
+            if (!mayBlock || active == null || !awaitSpace()) {
                 throw new OutboxFullException(outboxSize + " frames already wait to be sent"
                         + (active == null ? " while disconnected from " + host + ":" + port : ""));
             }
@@ -452,6 +449,37 @@ public final class JipcClient implements AutoCloseable {
         Channel ch = active;
         if (ch != null) {
             scheduleDrain(ch);
+        }
+    }
+
+    /** Blocks until the outbox is half empty (not one frame at a time: that would ping-pong threads). */
+    private boolean awaitSpace() {
+        long deadline = System.nanoTime() + sendTimeout.toNanos();
+        synchronized (space) {
+            waitingForSpace = true;
+            try {
+                while (queued.get() > outboxSize / 2) {
+                    long left = deadline - System.nanoTime();
+                    if (left <= 0 || active == null || closed) {
+                        return false;
+                    }
+                    space.wait(Math.max(1, left / 1_000_000));
+                }
+                return true;
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                return false;
+            } finally {
+                waitingForSpace = false;
+            }
+        }
+    }
+
+    private void wakeWriters() {
+        if (waitingForSpace) {
+            synchronized (space) {
+                space.notifyAll();
+            }
         }
     }
 
@@ -466,15 +494,17 @@ public final class JipcClient implements AutoCloseable {
         if (ch != active) {
             return;
         }
-        ByteBuf b;
-        boolean wrote = false;
+        Object b;
+        int wrote = 0;
         while (ch.isWritable() && (b = outgoing.poll()) != null) {
             ch.write(b, ch.voidPromise());
-            outboxCapacity.release();
-            wrote = true;
+            wrote++;
         }
-        if (wrote) {
+        if (wrote > 0) {
             ch.flush();
+            if (queued.addAndGet(-wrote) <= outboxSize / 2) {
+                wakeWriters();
+            }
         }
     }
 
@@ -500,9 +530,8 @@ public final class JipcClient implements AutoCloseable {
                             h.engine().setSSLParameters(params);
                             ch.pipeline().addLast("tls", h);
                         }
-                        ch.pipeline().addLast("frames", new FrameDecoder(64 << 20));
+                        ch.pipeline().addLast("frames", new FrameDecoder(64 << 20, OpParser.SERVER_FRAMES));
                         ch.pipeline().addLast("encoder", FrameEncoder.INSTANCE);
-                        ch.pipeline().addLast("ops", OPS);
                         ch.pipeline().addLast("client", new Handler());
                     }
                 });
@@ -747,6 +776,7 @@ public final class JipcClient implements AutoCloseable {
                 }
             }
             if (wasActive) {
+                wakeWriters();
                 LOG.info("event=disconnected name={}", name);
                 failPending(new JipcException(JipcException.DISCONNECTED, "connection to " + host + ":" + port
                         + " lost", null), false);

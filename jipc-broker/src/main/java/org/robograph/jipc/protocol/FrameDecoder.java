@@ -7,19 +7,28 @@ import io.netty.handler.codec.ByteToMessageDecoder;
 import java.util.List;
 
 /**
- * Splits the TCP stream into frame bodies: a 4-byte big-endian unsigned length {@code N}, then {@code N}
- * bytes. Emits each body as a {@link ByteBuf} (JSON, not yet parsed). A length above {@code maxFrame}
- * raises {@link FrameTooLargeException} once and then discards everything that follows.
+ * Splits the TCP stream into frames: a 4-byte big-endian unsigned length {@code N}, then {@code N} bytes.
+ * Without a parser it emits each body as a {@link ByteBuf}; with an {@link OpParser} it parses the body in
+ * place (no slice, no copy of the stream) and emits the {@link Frame}, or a {@link MalformedFrame}. A length
+ * above {@code maxFrame} raises {@link FrameTooLargeException} once and then discards everything that follows.
  */
 public final class FrameDecoder extends ByteToMessageDecoder {
     private final int maxFrame;
+    private final OpParser parser;
     private boolean failed;
 
+    /** Emits frame bodies as buffers. */
     public FrameDecoder(int maxFrame) {
+        this(maxFrame, null);
+    }
+
+    /** Emits parsed frames. */
+    public FrameDecoder(int maxFrame, OpParser parser) {
         if (maxFrame < 16) {
             throw new IllegalArgumentException("maxFrame must be at least 16 bytes");
         }
         this.maxFrame = maxFrame;
+        this.parser = parser;
     }
 
     @Override
@@ -39,7 +48,17 @@ public final class FrameDecoder extends ByteToMessageDecoder {
                 return;
             }
             in.skipBytes(4);
-            out.add(in.readRetainedSlice((int) length));
+            if (parser == null) {
+                out.add(in.readRetainedSlice((int) length));
+            } else {
+                int start = in.readerIndex();
+                in.skipBytes((int) length);
+                try {
+                    out.add(parser.parse(in, start, (int) length));
+                } catch (ProtocolException e) {
+                    out.add(new MalformedFrame(e));
+                }
+            }
         }
     }
 }

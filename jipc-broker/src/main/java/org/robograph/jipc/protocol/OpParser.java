@@ -36,22 +36,26 @@ public final class OpParser {
 
     /** Parses a frame body held in {@code body} (not released). */
     public Frame parse(ByteBuf body) throws ProtocolException {
-        int len = body.readableBytes();
+        return parse(body, body.readerIndex(), body.readableBytes());
+    }
+
+    /** Parses the {@code len} bytes at {@code index} of {@code buf} (indexes not changed). */
+    public Frame parse(ByteBuf buf, int index, int len) throws ProtocolException {
         if (len == 0) {
             throw new ProtocolException(ErrorCode.BAD_FRAME, "empty frame");
         }
-        if (!ByteBufUtil.isText(body, CharsetUtil.UTF_8)) {
+        if (!ByteBufUtil.isText(buf, index, len, CharsetUtil.UTF_8)) {
             throw new ProtocolException(ErrorCode.BAD_FRAME, "frame is not valid UTF-8");
         }
-        byte[] buf = SCRATCH.get();
-        if (buf.length < len) {
-            buf = new byte[Math.max(len, buf.length * 2)];
-            if (buf.length <= 1 << 20) {
-                SCRATCH.set(buf);
+        byte[] scratch = SCRATCH.get();
+        if (scratch.length < len) {
+            scratch = new byte[Math.max(len, scratch.length * 2)];
+            if (scratch.length <= 1 << 20) {
+                SCRATCH.set(scratch);
             }
         }
-        body.getBytes(body.readerIndex(), buf, 0, len);
-        return parse(buf, len);
+        buf.getBytes(index, scratch, 0, len);
+        return parse(scratch, len);
     }
 
     /** Parses a frame body held in a byte array. */

@@ -57,7 +57,7 @@ public final class BrokerCli implements java.util.concurrent.Callable<Integer> {
     @Option(names = "--idle-timeout", paramLabel = "SECONDS", description = "Close silent clients after (default ${DEFAULT-VALUE}).")
     int idleSeconds = 60;
 
-    @Option(names = "--io-threads", description = "Netty I/O threads (default: number of cores).")
+    @Option(names = "--io-threads", description = "Netty I/O threads (default: half the cores, at least 1).")
     int ioThreads;
 
     @Option(names = "--insecure", description = "Allow the open broker (no ACL) on a non-loopback address.")
@@ -178,6 +178,9 @@ public final class BrokerCli implements java.util.concurrent.Callable<Integer> {
     }
 
     public static void main(String[] args) {
+        if (System.getProperty("io.netty.leakDetection.level") == null) {
+            io.netty.util.ResourceLeakDetector.setLevel(io.netty.util.ResourceLeakDetector.Level.DISABLED);
+        }
         if (System.getProperty("logback.configurationFile") == null) {
             System.setProperty("logback.configurationFile", "jipc-broker-logback.xml");
         }
