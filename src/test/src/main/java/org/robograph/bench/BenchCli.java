@@ -12,6 +12,7 @@ import picocli.CommandLine.Command;
         subcommands = {
             // one line per benchmark target; keep sorted
             org.robograph.bench.analysis.AnalysisBench.class,
+            org.robograph.bench.broker.BrokerBench.class,
             org.robograph.bench.dispatch.DispatchBench.class,
         })
 public final class BenchCli implements Runnable {
