@@ -49,6 +49,9 @@ public final class AnalysisBench implements Callable<Integer> {
     @Option(names = "--json", paramLabel = "FILE", description = "also write the rows as JSON")
     Path json;
 
+    @Option(names = "--only", paramLabel = "TEXT", description = "run only the models whose name contains TEXT")
+    String only = "";
+
     record Row(String model, int places, int transitions, long states, long edges, boolean complete,
                double seconds, double cpuSeconds, double statesPerSecond, double statesPerCpuSecond, double storeMiB) {
     }
@@ -68,6 +71,7 @@ public final class AnalysisBench implements Callable<Integer> {
             rows.add(measure("philosophers", 20, ScalableNets::philosophers, goalStates, memory));
             rows.add(measure("token_ring", 34, ScalableNets::tokenRing, goalStates, memory));
         }
+        rows.removeIf(java.util.Objects::isNull);
         long heapPeak = heapPeak();
         System.out.printf(Locale.ROOT, "%-16s %6s %5s %10s %11s %4s %8s %8s %10s %10s %9s%n",
                 "model", "places", "trans", "states", "edges", "done", "wall s", "cpu s", "states/s", "st/cpu-s",
@@ -92,6 +96,9 @@ public final class AnalysisBench implements Callable<Integer> {
     }
 
     private Row measure(String family, int n, IntFunction<PetriNet> make, long maxStates, long memory) {
+        if (!(family + "_" + n).contains(only)) {
+            return null;
+        }
         PetriNet net = make.apply(n);
         Analyzer.Options options = Analyzer.Options.defaults().withLimits(new Limits(maxStates, memory));
         AnalysisReport best = null;
