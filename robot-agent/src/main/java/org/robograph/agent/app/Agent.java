@@ -1,0 +1,114 @@
+package org.robograph.agent.app;
+
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.List;
+import java.util.concurrent.TimeUnit;
+import org.robograph.agent.control.FaceModule;
+import org.robograph.agent.control.SpeechModule;
+import org.robograph.agent.hw.BaseServer;
+import org.robograph.agent.hw.BatteryServer;
+import org.robograph.agent.hw.HeadServer;
+import org.robograph.agent.hw.RobotGeometry;
+import org.robograph.agent.hw.SonarServer;
+import org.robograph.agent.nav.AStarPlanner;
+import org.robograph.agent.nav.FollowPathModule;
+import org.robograph.agent.nav.LocalizeModule;
+import org.robograph.agent.nav.NavigatorModule;
+import org.robograph.agent.nav.OccupancyGrid;
+import org.robograph.agent.nav.PathFollower;
+import org.robograph.agent.nav.RobotMap;
+import org.robograph.agent.nav.RobotPose;
+import org.robograph.dispatch.Dispatcher;
+import org.robograph.dispatch.DispatcherThread;
+import org.robograph.dispatch.NetSource;
+import org.robograph.dispatch.engine.Scheduler;
+import org.robograph.jipc.client.JipcClient;
+
+/**
+ * One robot's agent: hardware servers on the CAN bus, control modules and the robot's dispatcher
+ * ({@code robot/dispatch}), every one a separate JIPC client. {@link #start(Config)} returns once every
+ * module is connected, has defined its types and subscribed.
+ */
+public final class Agent implements AutoCloseable {
+
+    /** Everything an agent needs. {@code groundTruth}: correct localisation from the simulator's ground truth. */
+    public record Config(ModuleContext context, CanNodes can, RobotMap map, RobotPose start, RobotGeometry geometry,
+                         boolean groundTruth, NetSource nets) {
+    }
+
+    private final List<RobotModule> modules;
+    private final JipcClient dispatchClient;
+    private final DispatcherThread loop;
+    private final Dispatcher dispatcher;
+
+    private Agent(List<RobotModule> modules, JipcClient dispatchClient, DispatcherThread loop, Dispatcher dispatcher) {
+        this.modules = modules;
+        this.dispatchClient = dispatchClient;
+        this.loop = loop;
+        this.dispatcher = dispatcher;
+    }
+
+    public static Agent start(Config c) throws Exception {
+        ModuleContext ctx = c.context();
+        List<RobotModule> modules = new ArrayList<>();
+        JipcClient dc = null;
+        DispatcherThread loop = null;
+        try {
+            modules.add(new BaseServer(ctx, c.can().open(ctx.clientName("base")), c.geometry()));
+            modules.add(new SonarServer(ctx, c.can().open(ctx.clientName("sonar")), c.geometry()));
+            modules.add(new HeadServer(ctx, c.can().open(ctx.clientName("head"))));
+            modules.add(new BatteryServer(ctx, c.can().open(ctx.clientName("battery"))));
+            modules.add(new LocalizeModule(ctx, c.start(), c.groundTruth(), 0.02, Math.toRadians(1), 7));
+            OccupancyGrid grid = OccupancyGrid.of(c.map(), 0.05, c.geometry().radius() + 0.03);
+            modules.add(new NavigatorModule(ctx, new AStarPlanner(grid)));
+            modules.add(new FollowPathModule(ctx, c.geometry(), PathFollower.Tuning.DEFAULT));
+            modules.add(new SpeechModule(ctx));
+            modules.add(new FaceModule(ctx));
+            for (RobotModule m : modules) {
+                m.start();
+            }
+            String name = ctx.clientName("dispatch");
+            dc = JipcClient.builder().address(ctx.brokerHost(), ctx.brokerPort()).name(name)
+                    .token(ctx.token().orElse(null)).build();
+            dc.connect().get(15, TimeUnit.SECONDS);
+            loop = new DispatcherThread(name);
+            DispatcherThread l = loop;
+            RobotTime time = ctx.time();
+            Scheduler scheduler = (delayNanos, task) -> {
+                RobotTime.Cancellable t = time.schedule(Duration.ofNanos(Math.max(0, delayNanos)), () -> l.execute(task));
+                return t::cancel;
+            };
+            Dispatcher d = new Dispatcher(Dispatcher.Config.named(name), new JipcDispatchBus(dc), time.clock(), scheduler,
+                    loop, c.nets());
+            dc.catalog().get(15, TimeUnit.SECONDS);
+            return new Agent(Collections.unmodifiableList(modules), dc, loop, d);
+        } catch (Exception | Error e) {
+            modules.forEach(RobotModule::close);
+            if (dc != null) {
+                dc.close();
+            }
+            if (loop != null) {
+                loop.close();
+            }
+            throw e;
+        }
+    }
+
+    public List<RobotModule> modules() {
+        return modules;
+    }
+
+    public Dispatcher dispatcher() {
+        return dispatcher;
+    }
+
+    @Override
+    public void close() {
+        dispatcher.close();
+        dispatchClient.close();
+        loop.close();
+        modules.forEach(RobotModule::close);
+    }
+}

@@ -1,0 +1,170 @@
+package org.robograph.agent.app;
+
+import java.time.Duration;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.TimeUnit;
+import java.util.function.Consumer;
+import org.robograph.jipc.client.JipcClient;
+import org.robograph.jipc.client.Message;
+import org.robograph.jipc.client.Publication;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/**
+ * One functional module of a robot: its own JIPC client named {@code robot/module}, the message types
+ * it publishes defined with schemas and docs, subscriptions restricted to its own robot's senders, and
+ * timers on the robot's time. Everything a module does runs on its own single thread (message handlers,
+ * timers, CAN frames handed over with {@link #execute(Runnable)}), so module state needs no locks.
+ */
+public abstract class RobotModule implements AutoCloseable {
+    private static final Logger LOG = LoggerFactory.getLogger(RobotModule.class);
+
+    protected final ModuleContext context;
+    private final String module;
+    private final ExecutorService thread;
+    private JipcClient client;
+    private volatile boolean closed;
+
+    protected RobotModule(ModuleContext context, String module) {
+        this.context = context;
+        this.module = module;
+        String name = context.clientName(module);
+        this.thread = Executors.newSingleThreadExecutor(r -> {
+            Thread t = new Thread(r, "module-" + name.replace('/', '-'));
+            t.setDaemon(true);
+            return t;
+        });
+    }
+
+    /** The client name, {@code robot/module}. */
+    public final String name() {
+        return context.clientName(module);
+    }
+
+    /** Connects, defines the module's types, subscribes, starts its timers; returns once the broker has seen all of it. */
+    public final void start() throws Exception {
+        client = JipcClient.builder().address(context.brokerHost(), context.brokerPort()).name(name())
+                .token(context.token().orElse(null)).handlerExecutor(thread).build();
+        client.connect().get(15, TimeUnit.SECONDS);
+        CompletableFutureBarrier.await(thread, this::onStart);
+        // the catalog answer comes after every frame sent before it on this connection: a barrier
+        client.catalog().get(15, TimeUnit.SECONDS);
+    }
+
+    /** Defines types, subscribes and starts timers; runs on the module's thread. */
+    protected abstract void onStart() throws Exception;
+
+    /** Declares a published type: field types ({@code number}, {@code boolean}, {@code list}, ...), required fields. */
+    protected final void define(String type, Map<String, String> fields, List<String> required, boolean latest, String doc) {
+        client.define(type, Map.of("fields", new LinkedHashMap<>(fields), "required", List.copyOf(required)), latest, doc);
+    }
+
+    /** Subscribes to {@code type} from this robot's modules only. */
+    protected final void on(String type, Consumer<Message> handler) {
+        client.subscribe(type, context.ownMessages(), m -> {
+            if (!closed) {
+                handler.accept(m);
+            }
+        });
+    }
+
+    protected final void publish(String type, Map<String, ?> data) {
+        if (!closed) {
+            client.publish(Publication.of(type, data));
+        }
+    }
+
+    protected final void publishTo(String to, String type, Map<String, ?> data) {
+        if (!closed) {
+            client.publish(Publication.to(to, type, data));
+        }
+    }
+
+    /** Runs {@code task} on the module's thread. */
+    protected final void execute(Runnable task) {
+        if (!closed) {
+            thread.execute(() -> {
+                try {
+                    task.run();
+                } catch (RuntimeException e) {
+                    LOG.error("{}: {}", name(), e.toString(), e);
+                }
+            });
+        }
+    }
+
+    /** Runs {@code task} on the module's thread every {@code period} of robot time. */
+    protected final RobotTime.Cancellable every(Duration period, Runnable task) {
+        return context.time().every(period, () -> execute(task));
+    }
+
+    /** Runs {@code task} on the module's thread once after {@code delay} of robot time. */
+    protected final RobotTime.Cancellable after(Duration delay, Runnable task) {
+        return context.time().schedule(delay, () -> execute(task));
+    }
+
+    /** Robot time, seconds. */
+    protected final double now() {
+        return context.time().seconds();
+    }
+
+    protected final JipcClient client() {
+        return client;
+    }
+
+    /** Releases what the module holds besides its client (CAN nodes). */
+    protected void onClose() {
+    }
+
+    @Override
+    public void close() {
+        if (closed) {
+            return;
+        }
+        closed = true;
+        try {
+            onClose();
+        } finally {
+            if (client != null) {
+                client.close();
+            }
+            thread.shutdown();
+        }
+    }
+
+    /** Optional field helpers for message data. */
+    protected static double number(Map<String, Object> data, String field, double fallback) {
+        return data.get(field) instanceof Number n ? n.doubleValue() : fallback;
+    }
+
+    protected static Optional<String> text(Map<String, Object> data, String field) {
+        return data.get(field) instanceof String s ? Optional.of(s) : Optional.empty();
+    }
+
+    /** Runs a task on an executor and waits for it, rethrowing what it threw. */
+    private static final class CompletableFutureBarrier {
+        interface Task {
+            void run() throws Exception;
+        }
+
+        static void await(ExecutorService on, Task task) throws Exception {
+            var f = on.submit(() -> {
+                task.run();
+                return null;
+            });
+            try {
+                f.get(15, TimeUnit.SECONDS);
+            } catch (java.util.concurrent.ExecutionException e) {
+                if (e.getCause() instanceof Exception ex) {
+                    throw ex;
+                }
+                throw e;
+            }
+        }
+    }
+}

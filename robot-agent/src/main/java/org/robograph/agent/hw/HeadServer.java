@@ -1,0 +1,42 @@
+package org.robograph.agent.hw;
+
+import java.util.List;
+import java.util.Map;
+import org.robograph.agent.app.ModuleContext;
+import org.robograph.agent.app.RobotModule;
+import org.robograph.agent.can.CanBus;
+import org.robograph.agent.can.device.DeviceMessage;
+
+/** The head server ({@code robot/head}): {@code head_command{pan,tilt}} (degrees) to the pan/tilt unit, {@code head_position} back. */
+public final class HeadServer extends RobotModule {
+    private final CanBus bus;
+    private final CanServerSupport can;
+
+    public HeadServer(ModuleContext context, CanBus bus) {
+        super(context, "head");
+        this.bus = bus;
+        this.can = new CanServerSupport(name(), bus);
+    }
+
+    @Override
+    protected void onStart() {
+        define("head_position", Map.of("pan", "number", "tilt", "number", "moving", "boolean"), List.of("pan", "tilt"),
+                true, "Pan/tilt of the head in degrees (+pan = left, +tilt = up), 10 Hz.");
+        on("head_command", m -> {
+            int pan = (int) Math.round(Math.max(-327, Math.min(327, number(m.data(), "pan", 0))) * 100);
+            int tilt = (int) Math.round(Math.max(-327, Math.min(327, number(m.data(), "tilt", 0))) * 100);
+            can.send(new DeviceMessage.HeadCommand(pan, tilt));
+        });
+        bus.onReceive(frame -> execute(() -> can.decode(frame).ifPresent(m -> {
+            if (m instanceof DeviceMessage.HeadPosition p) {
+                publish("head_position", Map.of("pan", p.panCentideg() / 100.0, "tilt", p.tiltCentideg() / 100.0,
+                        "moving", p.moving()));
+            }
+        })));
+    }
+
+    @Override
+    protected void onClose() {
+        bus.close();
+    }
+}

@@ -1,0 +1,150 @@
+package org.robograph.agent.nav;
+
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Optional;
+import org.robograph.agent.app.ModuleContext;
+import org.robograph.agent.app.RobotModule;
+import org.robograph.agent.app.RobotTime;
+import org.robograph.agent.hw.RobotGeometry;
+import org.robograph.jipc.client.Message;
+
+/**
+ * Path following ({@code robot/follow_path}): on {@code follow_path} it drives the latest
+ * {@code navigator_plan} with a {@link PathFollower} at 20 Hz of robot time, publishing
+ * {@code velocity_command{v,w}}, and ends with {@code autonomous_stopped{reached, reason}}: reached at
+ * the goal; not reached at the end of an inexact plan, when blocked, or on {@code stop_robot} (which
+ * also stops the robot when nothing is running). Without a fresh {@code robot_pose} it commands a stop.
+ */
+public final class FollowPathModule extends RobotModule {
+    public static final Duration PERIOD = Duration.ofMillis(50);
+    private static final double POSE_STALE = 0.5;
+
+    private final RobotGeometry geometry;
+    private final PathFollower.Tuning tuning;
+    private Optional<Map<String, Object>> plan = Optional.empty();
+    private RobotPose pose;
+    private double poseAt = Double.NEGATIVE_INFINITY;
+    private PathFollower.Sonar sonar = PathFollower.Sonar.NONE;
+    private PathFollower follower;
+    private boolean exact;
+    private Point requested;
+    private RobotTime.Cancellable tick;
+
+    public FollowPathModule(ModuleContext context, RobotGeometry geometry, PathFollower.Tuning tuning) {
+        super(context, "follow_path");
+        this.geometry = geometry;
+        this.tuning = tuning;
+    }
+
+    @Override
+    protected void onStart() {
+        define("velocity_command", Map.of("v", "number", "w", "number"), List.of("v", "w"), false,
+                "Body velocity for the base: forward m/s, turn rate rad/s (+ = left).");
+        define("autonomous_stopped", Map.of("reached", "boolean", "reason", "string"), List.of("reached"), false,
+                "follow_path ended: reached the goal, or not and why (blocked, stop_robot, goal in obstacle, no plan).");
+        on("navigator_plan", m -> plan = Boolean.TRUE.equals(m.data().get("ok")) ? Optional.of(m.data()) : Optional.empty());
+        on("robot_pose", m -> {
+            pose = new RobotPose(number(m.data(), "x", 0), number(m.data(), "y", 0), number(m.data(), "theta", 0));
+            poseAt = now();
+        });
+        on("sonar", this::onSonar);
+        on("follow_path", m -> begin());
+        on("stop_robot", m -> stop(false, "stop_robot"));
+        tick = every(PERIOD, this::control);
+    }
+
+    private void onSonar(Message m) {
+        if (!(m.data().get("ranges") instanceof List<?> list)) {
+            return;
+        }
+        double[] r = new double[list.size()];
+        double[] a = new double[list.size()];
+        for (int i = 0; i < r.length; i++) {
+            r[i] = list.get(i) instanceof Number n ? n.doubleValue() : Double.NaN;
+            a[i] = 2 * Math.PI * i / r.length;
+        }
+        sonar = new PathFollower.Sonar(r, a, geometry.sonarMountRadius());
+    }
+
+    private void begin() {
+        if (plan.isEmpty()) {
+            finish(false, "no plan: set_goal first (or the last plan was not ok)");
+            return;
+        }
+        List<Point> path = new ArrayList<>();
+        if (plan.get().get("path") instanceof List<?> pts) {
+            for (Object o : pts) {
+                if (o instanceof List<?> xy && xy.size() == 2 && xy.get(0) instanceof Number x && xy.get(1) instanceof Number y) {
+                    path.add(new Point(x.doubleValue(), y.doubleValue()));
+                }
+            }
+        }
+        if (path.isEmpty()) {
+            finish(false, "empty plan");
+            return;
+        }
+        exact = !Boolean.FALSE.equals(plan.get().get("exact"));
+        requested = path.get(path.size() - 1);
+        if (plan.get().get("goal") instanceof Map<?, ?> g && g.get("x") instanceof Number x && g.get("y") instanceof Number y) {
+            requested = new Point(x.doubleValue(), y.doubleValue());
+        }
+        follower = new PathFollower(path, geometry.radius(), tuning);
+    }
+
+    private void control() {
+        if (follower == null) {
+            return;
+        }
+        if (pose == null || now() - poseAt > POSE_STALE) {
+            command(PathFollower.Command.STOP);
+            return;
+        }
+        PathFollower.Output out = follower.update(pose.x(), pose.y(), pose.theta(), sonar, now());
+        switch (out.status()) {
+            case FOLLOWING -> command(out.command());
+            case REACHED -> {
+                if (exact) {
+                    stop(true, "reached");
+                } else {
+                    stop(false, String.format(Locale.ROOT, "goal in obstacle: stopped at the nearest free point, %.2f m from the goal",
+                            requested.distanceTo(pose.x(), pose.y())));
+                }
+            }
+            case BLOCKED -> stop(false, String.format(Locale.ROOT, "blocked: obstacle %.2f m ahead for %.0f s",
+                    out.frontClearance(), tuning.blockedTimeout()));
+        }
+    }
+
+    private void command(PathFollower.Command c) {
+        publish("velocity_command", Map.of("v", c.v(), "w", c.w()));
+    }
+
+    private void stop(boolean reached, String reason) {
+        command(PathFollower.Command.STOP);
+        if (follower != null) {
+            follower = null;
+            finish(reached, reason);
+        }
+    }
+
+    private void finish(boolean reached, String reason) {
+        publish("autonomous_stopped", Map.of("reached", reached, "reason", reason));
+    }
+
+    @Override
+    protected void onClose() {
+        if (tick != null) {
+            tick.cancel();
+        }
+    }
+
+    @Override
+    public String toString() {
+        return name() + (follower == null ? " idle" : " following " + Arrays.toString(new Object[] {follower.goal()}));
+    }
+}

@@ -1,0 +1,76 @@
+package org.robograph.agent.nav;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import org.robograph.agent.app.ModuleContext;
+import org.robograph.agent.app.RobotModule;
+import org.robograph.jipc.client.Message;
+
+/**
+ * The navigator ({@code robot/navigator}): answers {@code set_goal{x,y}} with
+ * {@code navigator_plan{ok, path, exact, length, goal, reason}}, planned with A* from the latest
+ * {@code robot_pose} on the map's occupancy grid inflated by the robot radius. {@code ok} is true when
+ * there is a path to drive: to the goal, or ({@code exact} false) to the free point nearest to a goal
+ * that lies inside an obstacle, so that GO_POINT goes on and ends {@code not_reached}; it is false when
+ * there is no pose yet, or no free point near the goal, or no path at all.
+ */
+public final class NavigatorModule extends RobotModule {
+    private final AStarPlanner planner;
+    private Optional<RobotPose> pose = Optional.empty();
+
+    public NavigatorModule(ModuleContext context, AStarPlanner planner) {
+        super(context, "navigator");
+        this.planner = planner;
+    }
+
+    @Override
+    protected void onStart() {
+        define("navigator_plan", Map.of("ok", "boolean", "path", "list", "exact", "boolean", "length", "number",
+                        "goal", "map", "reason", "string"), List.of("ok", "path"), false,
+                "Answer to set_goal: ok when there is a path (list of [x, y], m) to the goal or, exact=false, to the free point nearest to it.");
+        on("robot_pose", m -> pose = Optional.of(new RobotPose(number(m.data(), "x", 0), number(m.data(), "y", 0),
+                number(m.data(), "theta", 0))));
+        on("set_goal", this::onGoal);
+    }
+
+    private void onGoal(Message m) {
+        Object gx = m.data().get("x");
+        Object gy = m.data().get("y");
+        Map<String, Object> out = new LinkedHashMap<>();
+        if (!(gx instanceof Number) || !(gy instanceof Number)) {
+            out.put("ok", false);
+            out.put("path", List.of());
+            out.put("reason", "set_goal needs numbers x and y, got " + m.data());
+            publish("navigator_plan", out);
+            return;
+        }
+        Point goal = new Point(((Number) gx).doubleValue(), ((Number) gy).doubleValue());
+        out.put("goal", Map.of("x", goal.x(), "y", goal.y()));
+        if (pose.isEmpty()) {
+            out.put("ok", false);
+            out.put("path", List.of());
+            out.put("exact", false);
+            out.put("reason", "no robot_pose yet");
+            publish("navigator_plan", out);
+            return;
+        }
+        Plan plan = planner.plan(pose.get().point(), goal);
+        List<List<Double>> path = new ArrayList<>();
+        for (Point p : plan.path()) {
+            path.add(List.of(round(p.x()), round(p.y())));
+        }
+        out.put("ok", plan.found());
+        out.put("path", path);
+        out.put("exact", plan.exact());
+        out.put("length", round(plan.length()));
+        out.put("reason", plan.reason().orElse(""));
+        publish("navigator_plan", out);
+    }
+
+    private static double round(double v) {
+        return Math.round(v * 1000) / 1000.0;
+    }
+}
