@@ -25,6 +25,9 @@ public final class DispatchCli implements Runnable {
     }
 
     public static void main(String[] args) {
+        if (System.getProperty("logback.configurationFile") == null) {
+            System.setProperty("logback.configurationFile", "org/robograph/dispatch/cli/logback-cli.xml");
+        }
         System.exit(execute(args));
     }
 }

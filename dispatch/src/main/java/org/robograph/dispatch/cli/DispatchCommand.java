@@ -84,7 +84,9 @@ public final class DispatchCommand implements Callable<Integer> {
         try {
             client.connect().get(connectTimeout, TimeUnit.SECONDS);
         } catch (Exception e) {
-            System.err.println("robograph dispatch: cannot connect to " + broker + " as " + name + ": " + e.getMessage());
+            String why = e instanceof java.util.concurrent.TimeoutException ? "no welcome within " + connectTimeout + " s"
+                    : e.getCause() != null ? String.valueOf(e.getCause().getMessage()) : String.valueOf(e.getMessage());
+            System.err.println("robograph dispatch: cannot connect to " + broker + " as " + name + ": " + why);
             client.close();
             return 1;
         }
