@@ -8,11 +8,14 @@ import java.util.List;
  * pruning): P-invariants {@code y ≥ 0, yᵀC = 0} and T-invariants {@code x ≥ 0, Cx = 0} of the incidence
  * matrix {@code C[p][t] = post(t, p) − pre(t, p)} (read and inhibitor arcs move nothing). The result is the
  * set of minimal-support semiflows, which generates all others. Elimination stops, with an incomplete
- * result, when the working set exceeds {@code maxRows} or a coefficient overflows.
+ * result, when the working set exceeds {@code maxRows}, a coefficient overflows, or the pruning work exceeds
+ * a fixed budget.
  */
 public final class Invariants {
     /** Default bound on the working set of the elimination. */
     public static final int DEFAULT_MAX_ROWS = 5_000;
+    /** Bound on support comparisons over the whole elimination (a few seconds), so huge nets give up in time. */
+    static final long MAX_WORK = 3_000_000_000L;
 
     private Invariants() {
     }
@@ -83,6 +86,7 @@ public final class Invariants {
             rows.add(r);
         }
         boolean[] done = new boolean[cols];
+        long work = 0;
         try {
             for (int step = 0; step < cols; step++) {
                 int col = cheapestColumn(rows, done, cols);
@@ -113,6 +117,10 @@ public final class Invariants {
                             return new Result(List.of(), false);
                         }
                     }
+                }
+                work += (long) next.size() * next.size() * ((n + 63) >>> 6);
+                if (work > MAX_WORK) {
+                    return new Result(List.of(), false);
                 }
                 rows = minimalSupports(next, cols, n);
                 if (rows.size() > maxRows) {
