@@ -67,6 +67,7 @@ public final class EditorViewModel {
         this.netProperties = new NetPropertiesViewModel(stack::get);
         this.problems = new ProblemsViewModel(canvas::select);
         canvas.stackProperty().bind(stack);
+        properties.onRenamed(canvas::select);
         canvas.selection().addListener((SetChangeListener<ElementKey>) c -> properties.show(canvas.selection()));
         recent.setAll(recentFiles.list());
         setDocument(new NetDocument("NEW_NET"), null);

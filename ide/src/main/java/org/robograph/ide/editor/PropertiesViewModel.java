@@ -59,6 +59,9 @@ public final class PropertiesViewModel {
     private final BooleanProperty actionIsNew = new SimpleBooleanProperty();
     private final ActionFormViewModel form;
     private ElementKey shown;
+    /** True while the properties are filled from the document: controls echo those changes, commits must not. */
+    private boolean loading;
+    private java.util.function.Consumer<ElementKey> reselect = k -> { };
 
     public PropertiesViewModel(Supplier<UndoStack> stack, MessageCatalog catalog, NetLibrary library) {
         this.stack = stack;
@@ -74,6 +77,11 @@ public final class PropertiesViewModel {
         return stack.get().document();
     }
 
+    /** Who selects an element again after its id changed (the canvas). */
+    public void onRenamed(java.util.function.Consumer<ElementKey> select) {
+        this.reselect = select;
+    }
+
     /** Shows the selection: one element, several, or none. */
     public void show(java.util.Collection<ElementKey> selection) {
         if (selection.size() != 1) {
@@ -83,12 +91,26 @@ public final class PropertiesViewModel {
             actionIndex.set(-1);
             return;
         }
-        shown = selection.iterator().next();
+        ElementKey next = selection.iterator().next();
+        if (!next.equals(shown)) {
+            actionIndex.set(-1);
+            actionIsNew.set(false);
+        }
+        shown = next;
         reload();
     }
 
     /** Re-reads the shown element (after undo, redo, or any edit). */
     public void reload() {
+        loading = true;
+        try {
+            load();
+        } finally {
+            loading = false;
+        }
+    }
+
+    private void load() {
         if (shown == null || stack.get() == null || !doc().contains(shown)) {
             shown = null;
             kind.set(Kind.NONE);
@@ -162,6 +184,10 @@ public final class PropertiesViewModel {
         return doc().nodeOrNull(shown.id());
     }
 
+    private boolean inactive() {
+        return loading || shown == null || stack.get() == null || !doc().contains(shown);
+    }
+
     private void replace(String what, NetNode after) {
         NetNode before = node();
         if (!before.equals(after)) {
@@ -172,8 +198,11 @@ public final class PropertiesViewModel {
 
     /** Changes the id; refused (with {@link #idProblemProperty()}) when it is taken or malformed. */
     public boolean commitId() {
+        if (inactive()) {
+            return false;
+        }
         String newId = id.get().strip();
-        if (shown == null || !shown.isNode() || newId.equals(shown.id())) {
+        if (!shown.isNode() || newId.equals(shown.id())) {
             return false;
         }
         if (!newId.matches("[A-Za-z_][A-Za-z0-9_.-]*")) {
@@ -185,26 +214,39 @@ public final class PropertiesViewModel {
             return false;
         }
         String old = shown.id();
-        shown = new ElementKey(shown.kind(), newId);
+        ElementKey renamed = new ElementKey(shown.kind(), newId);
         stack.get().execute(Edits.changeId(old, newId));
         idProblem.set("");
+        reselect.accept(renamed);
         return true;
     }
 
     public void commitName() {
+        if (inactive()) {
+            return;
+        }
         NetNode n = node();
         replace("name", n instanceof PlaceNode p ? p.withName(name.get()) : ((TransitionNode) n).withName(name.get()));
     }
 
     public void commitMarked() {
+        if (inactive()) {
+            return;
+        }
         replace("mark", ((PlaceNode) node()).withMarked(marked.get()));
     }
 
     public void commitFinal() {
+        if (inactive()) {
+            return;
+        }
         replace("final", ((PlaceNode) node()).withFinal(isFinal.get()));
     }
 
     public boolean commitPriority() {
+        if (inactive()) {
+            return false;
+        }
         try {
             replace("priority", ((TransitionNode) node()).withPriority(Integer.parseInt(priority.get().strip())));
             return true;
@@ -215,6 +257,9 @@ public final class PropertiesViewModel {
     }
 
     public void commitTrigger() {
+        if (inactive()) {
+            return;
+        }
         String n = triggerName.get().strip();
         Optional<Trigger> t = switch (triggerKind.get()) {
             case IMMEDIATE -> Optional.empty();
@@ -226,11 +271,17 @@ public final class PropertiesViewModel {
     }
 
     public void commitGuard() {
+        if (inactive()) {
+            return;
+        }
         String g = guard.get().strip();
         replace("guard", ((TransitionNode) node()).withGuard(g.isEmpty() ? Optional.empty() : Optional.of(Expr.of(g))));
     }
 
     public void commitArcKind() {
+        if (inactive()) {
+            return;
+        }
         ArcEdge a = doc().arc(shown).orElseThrow();
         if (a.kind() != arcKind.get()) {
             stack.get().execute(Edits.replace("arc kind", a, a.withKind(arcKind.get())));
@@ -255,9 +306,14 @@ public final class PropertiesViewModel {
         form.start(k);
     }
 
-    /** Writes the form into the element's action list (one command); false if the form has problems. */
+    /**
+     * Writes the form into the element's action list (one command). Expression problems do not stop it
+     * (they stay listed at the element, as in the problems panel); a missing name does.
+     */
     public boolean applyAction() {
-        if (!form.isValid()) {
+        form.isValid();
+        if (form.targetProperty().get().isBlank() && form.kindProperty().get() != ActionKind.CANCEL
+                && form.kindProperty().get() != ActionKind.LOG) {
             return false;
         }
         List<Action> list = new ArrayList<>(node().actions());

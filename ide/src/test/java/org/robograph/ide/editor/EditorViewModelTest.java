@@ -185,4 +185,26 @@ class EditorViewModelTest {
         assertThat(n.parameters()).isEmpty();
         assertThat(Optional.of(e.undoTextProperty().get())).contains("Undo");
     }
+
+    @Test
+    void changingAnIdKeepsTheElementSelected() {
+        EditorViewModel e = editor();
+        e.canvas().createNode(Tool.PLACE, 100, 100);
+        e.properties().idProperty().set("start");
+        assertThat(e.properties().commitId()).isTrue();
+        assertThat(e.canvas().selection()).containsExactly(ElementKey.place("start"));
+        assertThat(e.properties().kindProperty().get()).isEqualTo(PropertiesViewModel.Kind.PLACE);
+        e.undo();
+        assertThat(e.document().node("p1")).isPresent();
+    }
+
+    @Test
+    void takenIdIsRefused() {
+        EditorViewModel e = editor();
+        e.canvas().createNode(Tool.PLACE, 100, 100);
+        e.canvas().createNode(Tool.PLACE, 200, 100);
+        e.properties().idProperty().set("p1");
+        assertThat(e.properties().commitId()).isFalse();
+        assertThat(e.properties().idProblemProperty().get()).contains("taken");
+    }
 }

@@ -1,0 +1,51 @@
+package org.robograph.ide.app;
+
+import javafx.beans.property.ObjectProperty;
+import javafx.beans.property.SimpleObjectProperty;
+import javafx.beans.property.SimpleStringProperty;
+import javafx.beans.property.StringProperty;
+import org.robograph.ide.editor.EditorViewModel;
+
+/** The shell: which mode is shown, and the window title. */
+public final class MainViewModel {
+    private final EditorViewModel editor;
+    private final StartOptions options;
+    private final ObjectProperty<Mode> mode = new SimpleObjectProperty<>(Mode.EDITOR);
+    private final StringProperty title = new SimpleStringProperty();
+
+    public MainViewModel(EditorViewModel editor, StartOptions options) {
+        this.editor = editor;
+        this.options = options;
+        mode.set(options.initialMode());
+        title.bind(javafx.beans.binding.Bindings.createStringBinding(() -> mode.get() == Mode.EDITOR
+                ? editor.titleProperty().get() : mode.get().label() + " - RoboGraph", mode, editor.titleProperty()));
+    }
+
+    public EditorViewModel editor() {
+        return editor;
+    }
+
+    public ObjectProperty<Mode> modeProperty() {
+        return mode;
+    }
+
+    public StringProperty titleProperty() {
+        return title;
+    }
+
+    /** The placeholder text for a mode not written yet, naming what was asked for on the command line. */
+    public String placeholderText(Mode m) {
+        String asked = switch (m) {
+            case MONITOR -> options.monitor().map(t -> "\n\nRequested: --monitor " + t).orElse("");
+            case PLAY_LOGGER -> options.logs().isEmpty() ? "" : "\n\nRequested: --play " + String.join(" ",
+                    options.logs().stream().map(Object::toString).toList());
+            case EDITOR -> "";
+        };
+        return m.notAvailableText() + asked;
+    }
+
+    /** Whether the window may close (asks about unsaved changes). */
+    public boolean requestClose() {
+        return editor.confirmDiscard();
+    }
+}

@@ -1,0 +1,93 @@
+package org.robograph.ide.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Optional;
+import java.util.concurrent.Callable;
+import javafx.application.Application;
+import org.robograph.ide.app.IdeApplication;
+import org.robograph.ide.app.StartOptions;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/**
+ * {@code ./robograph ide [FILE] [--monitor HOST:PORT] [--play LOG...] [--catalog FILE]}: opens the IDE.
+ * Exit codes: 0 closed normally, 1 bad file, 2 no display or bad usage.
+ */
+@Command(name = "ide", mixinStandardHelpOptions = true,
+        description = "The RoboGraph IDE: net editor (monitor and play-logger are not available yet).")
+public final class IdeCli implements Callable<Integer> {
+    @Parameters(arity = "0..1", paramLabel = "FILE", description = "a *.net.xml to open in the editor")
+    Path file;
+
+    @Option(names = "--monitor", paramLabel = "HOST:PORT", description = "monitor the dispatchers on this broker "
+            + "(not available yet)")
+    String monitor;
+
+    @Option(names = "--play", paramLabel = "LOG", arity = "1..*", description = "play these *.log.xml (not "
+            + "available yet)")
+    List<Path> logs = new ArrayList<>();
+
+    @Option(names = "--catalog", paramLabel = "FILE", description = "message catalog JSON for the palette "
+            + "(default: the built-in catalog of the standard library's messages)")
+    Path catalog;
+
+    private final PrintWriter err;
+
+    IdeCli(PrintWriter err) {
+        this.err = err;
+    }
+
+    public static void main(String[] args) {
+        PrintWriter err = new PrintWriter(System.err, true);
+        int code = new CommandLine(new IdeCli(err)).setErr(err).execute(args);
+        if (code != 0) {
+            System.exit(code);
+        }
+    }
+
+    @Override
+    public Integer call() {
+        if (monitor != null && !monitor.matches("[^:\\s]+:\\d{1,5}")) {
+            err.println("robograph ide: --monitor wants HOST:PORT, got '" + monitor + "'");
+            return 2;
+        }
+        if (file != null && !Files.isRegularFile(file)) {
+            err.println("robograph ide: no such file: " + file);
+            return 1;
+        }
+        if (catalog != null && !Files.isRegularFile(catalog)) {
+            err.println("robograph ide: no such catalog file: " + catalog);
+            return 1;
+        }
+        StartOptions options = new StartOptions(Optional.ofNullable(file), Optional.ofNullable(monitor), logs,
+                Optional.ofNullable(catalog));
+        for (String note : notes(options)) {
+            err.println(note);
+        }
+        Optional<String> noDisplay = DisplayCheck.problem(System.getenv(), System.getProperties());
+        if (noDisplay.isPresent()) {
+            err.println("robograph ide: " + noDisplay.get());
+            return 2;
+        }
+        IdeApplication.configure(options);
+        Application.launch(IdeApplication.class);
+        return 0;
+    }
+
+    /** What the command line asked for that is not written yet. */
+    static List<String> notes(StartOptions options) {
+        List<String> out = new ArrayList<>();
+        options.monitor().ifPresent(m -> out.add("robograph ide: the monitor (--monitor " + m
+                + ") is not available yet; opening its placeholder"));
+        if (!options.logs().isEmpty()) {
+            out.add("robograph ide: the play-logger (--play) is not available yet; opening its placeholder");
+        }
+        return out;
+    }
+}

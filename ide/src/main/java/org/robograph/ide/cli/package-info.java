@@ -1,0 +1,2 @@
+/** {@code ./robograph ide}: command line of the IDE. */
+package org.robograph.ide.cli;
