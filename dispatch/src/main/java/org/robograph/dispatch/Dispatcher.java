@@ -390,6 +390,11 @@ public final class Dispatcher {
         }
         noteLoaded(net);
         instances.put(id, instance);
+        if (parent.isPresent() && parent.get().state() != InstanceState.RUNNING) {
+            // the parent was suspended before its request got here: the child starts when the parent resumes
+            reply(m, ACCEPTED, Map.of("id", id, "queued", 0));
+            return;
+        }
         if (parent.isPresent() || instance.task().mode() == RunMode.PARALLEL) {
             reply(m, ACCEPTED, Map.of("id", id, "queued", 0));
             startInstance(instance);
@@ -525,7 +530,12 @@ public final class Dispatcher {
         i.resume();
         afterStep(i);
         for (NetInstance child : children) {
-            if (instances.get(child.id()) == child) {
+            if (instances.get(child.id()) != child || i.state() != InstanceState.RUNNING) {
+                continue;
+            }
+            if (child.state() == InstanceState.QUEUED) {
+                startInstance(child);
+            } else {
                 resumeTree(child);
             }
         }

@@ -159,6 +159,28 @@ public class RequestsTest {
     }
 
     @Test
+    void childRequestedByAParentThatWasJustPreemptedStartsWhenTheParentResumes() {
+        org.robograph.nets.model.Action runHigh = new org.robograph.nets.model.Action.RunNet("WORK",
+                java.util.Optional.of(org.robograph.nets.model.Expr.of("'high'")),
+                java.util.Optional.of(org.robograph.nets.model.Expr.of("'r1/dispatch'")),
+                java.util.Optional.of(org.robograph.nets.model.RunMode.SERIAL),
+                java.util.Optional.of(org.robograph.nets.model.Expr.of("5")),
+                List.of(org.robograph.nets.model.NamedExpr.of("tag", "'high'")));
+        PetriNet parent = PetriNet.builder("PARENT")
+                .markedPlace("p").place("q").finalPlace("end")
+                .transition(transition("go", 0, null, null, runHigh, runChild("WORK", "'kid'", "tag", "'kid'")))
+                .transition(transition("stop", 0, on("stop"), null))
+                .chain("p", "go", "q").chain("q", "stop", "end")
+                .build();
+        TestRig rig = new TestRig(WORK, parent).request(map("net", "PARENT", "id", "par", "mode", "serial"));
+        assertThat(workingTags(rig)).containsExactly("high");
+        assertThat(rig.dispatcher.instance("kid").orElseThrow().state()).isEqualTo(InstanceState.QUEUED);
+        rig.send("done", "tag", "high");
+        assertThat(rig.dispatcher.instance("kid").orElseThrow().state()).isEqualTo(InstanceState.RUNNING);
+        assertThat(workingTags(rig)).containsExactly("high", "kid");
+    }
+
+    @Test
     void cancelByTheOwnerSucceeds() {
         TestRig rig = new TestRig(WORK).request(serial("a", 0));
         rig.module.publish(Dispatcher.CANCEL, map("id", "a", "reason", "no longer needed"), java.util.Optional.of("r1/dispatch"));
