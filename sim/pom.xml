@@ -14,6 +14,10 @@
 
   <dependencies>
     <dependency><groupId>org.robograph</groupId><artifactId>robograph-robot-agent</artifactId></dependency>
+    <!-- the embedded broker of a simulated run, the dispatcher and the nets library -->
+    <dependency><groupId>org.robograph</groupId><artifactId>jipc-broker</artifactId></dependency>
+    <dependency><groupId>org.robograph</groupId><artifactId>robograph-dispatch</artifactId></dependency>
+    <dependency><groupId>org.robograph</groupId><artifactId>robograph-nets</artifactId></dependency>
     <dependency><groupId>com.fasterxml.jackson.dataformat</groupId><artifactId>jackson-dataformat-yaml</artifactId></dependency>
     <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId></dependency>
   </dependencies>

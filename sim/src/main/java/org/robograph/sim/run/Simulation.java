@@ -1,0 +1,232 @@
+package org.robograph.sim.run;
+
+import java.time.Duration;
+import java.time.Instant;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.ConcurrentLinkedQueue;
+import java.util.concurrent.TimeUnit;
+import java.util.function.Function;
+import org.robograph.agent.app.SteppedTime;
+import org.robograph.agent.can.LoopbackCanBus;
+import org.robograph.jipc.client.JipcClient;
+import org.robograph.sim.devices.RobotHardware;
+import org.robograph.sim.kinematics.Pose;
+import org.robograph.sim.sensors.PersonDetector;
+import org.robograph.sim.world.SimClock;
+import org.robograph.sim.world.SimRobot;
+import org.robograph.sim.world.SimWorld;
+import org.robograph.sim.world.World;
+
+/**
+ * A running simulation: the world stepped at {@link #DT} on a {@link SimClock} (virtual, real time or
+ * N times faster) by one thread, each robot's CAN devices on a loopback network of its own, and the
+ * robot time ({@link SteppedTime}) that agents' timers and dispatchers run on, fired after every step.
+ * Per robot, a JIPC client {@code robot/sim} publishes what the simulator knows and a robot's own
+ * sensors would not tell over CAN: {@code ground_truth{x,y,theta}} and {@code people} (the person
+ * detector), at 10 Hz. Anything that touches the world from another thread goes through
+ * {@link #call(Function)}, which runs it between two steps.
+ */
+public final class Simulation implements AutoCloseable {
+    public static final double DT = 0.01;
+    private static final double PUBLISH_PERIOD = 0.1;
+
+    private final SimWorld world;
+    private final SimClock clock;
+    private final SteppedTime time;
+    private final Map<String, SimulatedRobot> robots = new LinkedHashMap<>();
+    private final ConcurrentLinkedQueue<Runnable> tasks = new ConcurrentLinkedQueue<>();
+    private final PersonDetector people = new PersonDetector(2 * Math.PI, 6.0);
+    private final List<JipcClient> clients = new ArrayList<>();
+    private Thread thread;
+    private volatile boolean running;
+    private volatile Throwable failure;
+    private double nextPublish;
+
+    /** One simulated robot: its body, its devices and its CAN network. */
+    public record SimulatedRobot(SimRobot body, RobotHardware hardware, LoopbackCanBus.Network network,
+                                 Optional<JipcClient> client) {
+    }
+
+    public Simulation(World world, SimClock clock) {
+        this.world = new SimWorld(world);
+        this.clock = clock;
+        this.time = new SteppedTime(clock.asClock());
+    }
+
+    public SimWorld world() {
+        return world;
+    }
+
+    public SimClock clock() {
+        return clock;
+    }
+
+    /** The robot time of this simulation, for agents and dispatchers. */
+    public SteppedTime robotTime() {
+        return time;
+    }
+
+    /** Adds a robot with its devices on a new loopback network. Call before {@link #start()}. */
+    public SimulatedRobot addRobot(String name, Pose start) {
+        SimRobot body = world.addRobot(name, start);
+        LoopbackCanBus.Network network = LoopbackCanBus.network();
+        RobotHardware hw = RobotHardware.attach(world, body, network, name.hashCode(), world.time());
+        SimulatedRobot r = new SimulatedRobot(body, hw, network, Optional.empty());
+        robots.put(name, r);
+        return r;
+    }
+
+    /** Connects {@code robot/sim} to the broker for every robot, defining its types. */
+    public void connect(String host, int port, Optional<String> token) throws Exception {
+        for (Map.Entry<String, SimulatedRobot> e : robots.entrySet()) {
+            JipcClient c = JipcClient.builder().address(host, port).name(e.getKey() + "/sim").token(token.orElse(null)).build();
+            c.connect().get(15, TimeUnit.SECONDS);
+            c.define("ground_truth", Map.of("fields", Map.of("x", "number", "y", "number", "theta", "number"),
+                    "required", List.of("x", "y", "theta")), true, "Simulator: the robot's true pose on the map (m, rad), 10 Hz.");
+            c.define("people", Map.of("fields", Map.of("people", "list"), "required", List.of("people")), true,
+                    "Simulator person detector: [{name, kind, bearing (rad from the heading, + = left), distance (m)}], 10 Hz.");
+            c.catalog().get(15, TimeUnit.SECONDS);
+            clients.add(c);
+            SimulatedRobot r = e.getValue();
+            e.setValue(new SimulatedRobot(r.body(), r.hardware(), r.network(), Optional.of(c)));
+        }
+    }
+
+    public SimulatedRobot robot(String name) {
+        SimulatedRobot r = robots.get(name);
+        if (r == null) {
+            throw new IllegalArgumentException("no simulated robot '" + name + "'");
+        }
+        return r;
+    }
+
+    /** Starts the stepping thread. */
+    public void start() {
+        running = true;
+        thread = new Thread(this::loop, "simulation");
+        thread.setDaemon(true);
+        thread.start();
+    }
+
+    /** Steps {@code seconds} of simulated time on the caller's thread (the loop must not be running). */
+    public void runFor(double seconds) throws InterruptedException {
+        if (running) {
+            throw new IllegalStateException("the simulation loop is running");
+        }
+        long n = Math.round(seconds / DT);
+        for (long i = 0; i < n; i++) {
+            stepOnce();
+        }
+    }
+
+    private void loop() {
+        try {
+            while (running) {
+                stepOnce();
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        } catch (RuntimeException | Error e) {
+            failure = e;
+            running = false;
+        }
+    }
+
+    private void stepOnce() throws InterruptedException {
+        Runnable t;
+        while ((t = tasks.poll()) != null) {
+            t.run();
+        }
+        double now = world.time();
+        for (SimulatedRobot r : robots.values()) {
+            r.hardware().step(now);
+        }
+        world.step(DT);
+        clock.advance(Duration.ofNanos(Math.round(DT * 1e9)));
+        time.runDue();
+        if (world.time() + 1e-9 >= nextPublish) {
+            nextPublish += PUBLISH_PERIOD;
+            publishTruth();
+        }
+    }
+
+    private void publishTruth() {
+        for (SimulatedRobot r : robots.values()) {
+            if (r.client().isEmpty()) {
+                continue;
+            }
+            Pose p = r.body().pose();
+            Map<String, Object> truth = new LinkedHashMap<>();
+            truth.put("x", p.x());
+            truth.put("y", p.y());
+            truth.put("theta", p.heading());
+            r.client().get().publish("ground_truth", truth);
+            List<Map<String, Object>> seen = new ArrayList<>();
+            for (PersonDetector.Detection d : people.detect(world, p)) {
+                Map<String, Object> m = new LinkedHashMap<>();
+                m.put("name", d.name());
+                m.put("kind", d.kind().name().toLowerCase());
+                m.put("bearing", d.bearing());
+                m.put("distance", d.distance());
+                seen.add(m);
+            }
+            r.client().get().publish("people", Map.of("people", seen));
+        }
+    }
+
+    /** Runs {@code f} on the simulation thread between two steps (at once when the loop is not running). */
+    public <T> CompletableFuture<T> call(Function<Simulation, T> f) {
+        CompletableFuture<T> result = new CompletableFuture<>();
+        Runnable task = () -> {
+            try {
+                result.complete(f.apply(this));
+            } catch (RuntimeException e) {
+                result.completeExceptionally(e);
+            }
+        };
+        if (running) {
+            tasks.add(task);
+        } else {
+            task.run();
+        }
+        return result;
+    }
+
+    /** Simulated seconds since the start. */
+    public double time() {
+        return world.time();
+    }
+
+    /** Why the loop stopped on its own, if it did. */
+    public Optional<Throwable> failure() {
+        return Optional.ofNullable(failure);
+    }
+
+    /** The simulated clock's epoch for a run: simulated times read as seconds since the start. */
+    public static Instant epoch() {
+        return Instant.EPOCH;
+    }
+
+    @Override
+    public void close() {
+        running = false;
+        if (thread != null) {
+            thread.interrupt();
+            try {
+                thread.join(5000);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
+        }
+        clients.forEach(JipcClient::close);
+        robots.values().forEach(r -> {
+            r.hardware().close();
+            r.network().close();
+        });
+    }
+}

@@ -1,0 +1,59 @@
+package org.robograph.systest.robot;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.Map;
+import java.util.concurrent.TimeUnit;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
+import org.robograph.sim.kinematics.Pose;
+import org.robograph.sim.kinematics.Wheel;
+
+/**
+ * GO_POINT from the library on simulated robot r1 through the whole stack: dispatcher, JIPC, navigator,
+ * follow_path, base server, CAN frames, simulated motor controller, kinematics, and back.
+ */
+@Tag("socket")
+class GoPointSystemTest {
+    private RobotHarness h;
+
+    @AfterEach
+    void tearDown() {
+        if (h != null) {
+            h.close();
+        }
+    }
+
+    @Test
+    void reachablePointThroughADoorEndsReachedWithTheTruePoseAtTheGoal() throws Exception {
+        h = RobotHarness.start(new Pose(4, 6, 0));
+        // from the corridor into room A through its 0.7 m door at (2.5, 7)
+        Map<String, Object> end = h.run("GO_POINT", "go1", Map.of("x", 2.5, "y", 9.0)).get(40, TimeUnit.SECONDS);
+        assertThat(end).containsEntry("status", "ok").containsEntry("result", "reached");
+        Pose p = h.truePose();
+        assertThat(Math.hypot(p.x() - 2.5, p.y() - 9.0)).isLessThan(0.2);
+        assertThat(h.system.simulation().call(s -> s.robot(RobotHarness.ROBOT).body().collisions()).get()).isZero();
+    }
+
+    @Test
+    void pointInsideAWallEndsNotReached() throws Exception {
+        h = RobotHarness.start(new Pose(4, 6, 0));
+        // (5, 9) lies on the wall between rooms A and B
+        Map<String, Object> end = h.run("GO_POINT", "go2", Map.of("x", 5.0, "y", 9.0)).get(40, TimeUnit.SECONDS);
+        assertThat(end).containsEntry("status", "ok").containsEntry("result", "not_reached");
+    }
+
+    @Test
+    void stalledWheelEndsTimeout() throws Exception {
+        h = RobotHarness.start(new Pose(4, 6, 0));
+        h.system.simulation().call(s -> {
+            s.robot(RobotHarness.ROBOT).hardware().stallWheel(Wheel.LEFT, true);
+            return null;
+        }).get(5, TimeUnit.SECONDS);
+        Map<String, Object> end = h.run("GO_POINT", "go3", Map.of("x", 8.0, "y", 6.0, "timeout", 15))
+                .get(40, TimeUnit.SECONDS);
+        assertThat(end).containsEntry("status", "ok").containsEntry("result", "timeout");
+        assertThat(h.messages("stop_robot")).isNotEmpty();
+    }
+}
