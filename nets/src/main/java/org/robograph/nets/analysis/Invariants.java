@@ -103,6 +103,7 @@ public final class Invariants {
                         next.add(r);
                     }
                 }
+                int kept = next.size();
                 for (long[] a : pos) {
                     for (long[] b : neg) {
                         long fa = -b[col];
@@ -118,11 +119,12 @@ public final class Invariants {
                         }
                     }
                 }
-                work += (long) next.size() * next.size() * ((n + 63) >>> 6);
+                int added = next.size() - kept;
+                work += (long) added * next.size() * ((n + 63) >>> 6);
                 if (work > MAX_WORK) {
                     return new Result(List.of(), false);
                 }
-                rows = minimalSupports(next, cols, n);
+                rows = added == 0 ? next : minimalSupports(next, kept, cols, n);
                 if (rows.size() > maxRows) {
                     return new Result(List.of(), false);
                 }
@@ -199,9 +201,10 @@ public final class Invariants {
 
     /**
      * Drops rows whose support of y contains another row's support (such a row can only lead to non-minimal
-     * semiflows). Of rows with equal supports the first stays.
+     * semiflows); of rows with equal supports the first stays. Rows before {@code kept} are already minimal
+     * among themselves, so only pairs involving a new row are compared.
      */
-    private static List<long[]> minimalSupports(List<long[]> rows, int cols, int n) {
+    private static List<long[]> minimalSupports(List<long[]> rows, int kept, int cols, int n) {
         int words = (n + 63) >>> 6;
         long[][] sup = new long[rows.size()][words];
         for (int i = 0; i < rows.size(); i++) {
@@ -212,18 +215,22 @@ public final class Invariants {
                 }
             }
         }
-        List<long[]> out = new ArrayList<>(rows.size());
         boolean[] dropped = new boolean[rows.size()];
-        for (int i = 0; i < rows.size(); i++) {
+        for (int i = kept; i < rows.size(); i++) {
             for (int j = 0; j < rows.size() && !dropped[i]; j++) {
-                if (j == i || dropped[j]) {
-                    continue;
-                }
-                if (contains(sup[i], sup[j]) && (!contains(sup[j], sup[i]) || j < i)) {
+                if (j != i && !dropped[j] && contains(sup[i], sup[j]) && (!contains(sup[j], sup[i]) || j < i)) {
                     dropped[i] = true;
                 }
             }
         }
+        for (int i = 0; i < kept; i++) {
+            for (int j = kept; j < rows.size() && !dropped[i]; j++) {
+                if (!dropped[j] && contains(sup[i], sup[j]) && !contains(sup[j], sup[i])) {
+                    dropped[i] = true;
+                }
+            }
+        }
+        List<long[]> out = new ArrayList<>(rows.size());
         for (int i = 0; i < rows.size(); i++) {
             if (!dropped[i]) {
                 out.add(rows.get(i));
