@@ -114,10 +114,21 @@ public final class DispatchCommand implements Callable<Integer> {
         if (journal != null) {
             Journal j = new Journal(journal);
             d.addListener(j);
-            int n = j.restoreInto(d);
+            int n;
+            try {
+                n = j.restoreInto(d);
+            } catch (RuntimeException e) {
+                System.err.println("robograph dispatch: cannot resume from " + j.file() + ": " + e.getMessage());
+                d.close();
+                loop.close();
+                timers.shutdownNow();
+                client.close();
+                return 1;
+            }
             if (n > 0) {
                 System.err.println("robograph dispatch: resumed " + n + " task(s) from " + j.file());
             }
+            timers.scheduleAtFixedRate(() -> d.execute(() -> j.refreshTimers(d)), 1, 1, TimeUnit.SECONDS);
         }
         running = d;
         System.err.println("robograph dispatch: " + name + " on " + broker + ", scope " + config.scope()

@@ -37,7 +37,8 @@ import org.robograph.nets.xml.NetReader;
  * rewritten (write, fsync, atomic rename) whenever the loop reaches a consistent point after a change,
  * so a dispatcher killed with {@code kill -9} finds the state of its last completed step. On restart
  * {@link #restoreInto} puts the instances back: running ones re-run the entry actions of their marked
- * places and continue; timers resume with the remaining time recorded at the last change.
+ * places and continue; timers resume with the remaining time recorded at the last write
+ * ({@link #refreshTimers} keeps it fresh while timers run).
  */
 public final class Journal implements DispatcherListener {
     public static final String FILE = "journal.json";
@@ -60,6 +61,19 @@ public final class Journal implements DispatcherListener {
     @Override
     public void onStatus(StatusEvent event, NetInstance instance) {
         dirty = true;
+    }
+
+    /**
+     * Marks the journal for rewriting when some instance has a running timer, so that the remaining times
+     * on disk stay fresh; call it periodically on the dispatcher's loop ({@code dispatcher.execute}).
+     */
+    public void refreshTimers(Dispatcher dispatcher) {
+        for (NetInstance i : dispatcher.instances()) {
+            if (i.state() == InstanceState.RUNNING && !i.timerRemainingAll().isEmpty()) {
+                dirty = true;
+                return;
+            }
+        }
     }
 
     @Override

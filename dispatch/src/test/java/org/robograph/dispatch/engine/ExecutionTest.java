@@ -344,6 +344,37 @@ class ExecutionTest {
     }
 
     @Test
+    void timersDueAtTheSameTimeExpireInTheOrderTheyWereStarted() {
+        PetriNet net = PetriNet.builder("N")
+                .markedPlace("s", startTimer("later_declared", "5"), startTimer("first_declared", "5"))
+                .markedPlace("wa").markedPlace("wb").place("da").place("db")
+                .transition(transition("on_first", 0, onTimer("first_declared"), null))
+                .transition(transition("on_later", 0, onTimer("later_declared"), null))
+                .chain("wa", "on_first", "da").chain("wb", "on_later", "db")
+                .build();
+        TestRig rig = new TestRig(net).run("N", "n").advance(5);
+        assertThat(rig.history().stream().filter(h -> h.startsWith("fired")))
+                .containsExactly("fired:n:on_later", "fired:n:on_first");
+    }
+
+    @Test
+    @SuppressWarnings("unchecked")
+    void statusCarriesTheVariablesChangedSinceTheInstancesPreviousStatus() {
+        PetriNet net = PetriNet.builder("N")
+                .variable(Variable.of("n", ValueType.INTEGER, "0"))
+                .variable(Variable.of("m", ValueType.INTEGER, "0"))
+                .markedPlace("p")
+                .transition(transition("t", 0, on("go"), null, set("n", "vars.n + 1")))
+                .arc("p", "t").arc("t", "p")
+                .build();
+        TestRig rig = new TestRig(net).run("N", "n").send("go").send("go");
+        List<Map<String, Object>> vars = rig.ofType(Dispatcher.STATUS).stream()
+                .map(m -> m.data()).filter(d -> "fired".equals(d.get("kind")))
+                .map(d -> (Map<String, Object>) d.getOrDefault("vars", Map.of())).toList();
+        assertThat(vars).containsExactly(Map.of(), Map.of("n", 1));
+    }
+
+    @Test
     void restartingATimerPushesItsExpiry() {
         PetriNet net = PetriNet.builder("N")
                 .markedPlace("p", startTimer("t", "5")).finalPlace("f")
