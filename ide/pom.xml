@@ -35,6 +35,8 @@
           <systemPropertyVariables>
             <testfx.robot>glass</testfx.robot>
             <testfx.headless>true</testfx.headless>
+            <!-- mouse moves in a few steps, not 200 one-millisecond steps: keeps the UI tests fast -->
+            <testfx.robot.move_max_count>6</testfx.robot.move_max_count>
             <prism.order>sw</prism.order>
             <glass.platform>Monocle</glass.platform>
             <monocle.platform>Headless</monocle.platform>

@@ -18,6 +18,7 @@ public final class NetCanvasView extends Region {
     private final NetRenderer renderer = new NetRenderer();
     private final FxCanvasSurface surface;
     private long lastDrawNanos;
+    private boolean redrawPending;
 
     public NetCanvasView(NetCanvasViewModel vm) {
         this.vm = vm;
@@ -26,9 +27,9 @@ public final class NetCanvasView extends Region {
         getChildren().add(canvas);
         setMinSize(200, 150);
         setFocusTraversable(true);
-        vm.repaintProperty().addListener((o, a, b) -> redraw());
-        widthProperty().addListener((o, a, b) -> redraw());
-        heightProperty().addListener((o, a, b) -> redraw());
+        vm.repaintProperty().addListener((o, a, b) -> scheduleRedraw());
+        widthProperty().addListener((o, a, b) -> scheduleRedraw());
+        heightProperty().addListener((o, a, b) -> scheduleRedraw());
         addEventHandler(MouseEvent.MOUSE_PRESSED, e -> {
             requestFocus();
             vm.press(e.getX(), e.getY(), e.getButton() != MouseButton.PRIMARY, e.isShiftDown(), e.getClickCount());
@@ -42,6 +43,17 @@ public final class NetCanvasView extends Region {
     protected void layoutChildren() {
         canvas.setWidth(getWidth());
         canvas.setHeight(getHeight());
+    }
+
+    /** Coalesces the many repaint requests of one event into one drawing, before the next frame. */
+    private void scheduleRedraw() {
+        if (!redrawPending) {
+            redrawPending = true;
+            javafx.application.Platform.runLater(() -> {
+                redrawPending = false;
+                redraw();
+            });
+        }
     }
 
     /** Draws the document now; the time it took is {@link #lastDrawNanos()}. */

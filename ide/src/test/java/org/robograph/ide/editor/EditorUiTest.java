@@ -41,7 +41,7 @@ class EditorUiTest {
         editor = new EditorViewModel(MessageCatalog.builtIn(), NetLibrary.builtIn(), prompts,
                 new RecentFiles(dir.resolve("home/recent-files.txt")));
         view = new MainView(new MainViewModel(editor, StartOptions.none()));
-        stage.setScene(new javafx.scene.Scene(view, 1200, 800));
+        stage.setScene(new javafx.scene.Scene(view, 1000, 640));
         stage.show();
     }
 
