@@ -17,8 +17,6 @@ import picocli.CommandLine.Spec;
                 FormatCommand.class,
                 AnalyzeCommand.class,
                 ConvertCommand.class,
-                AnalyzeCommand.class,
-                ConvertCommand.class,
                 CommandLine.HelpCommand.class,
         })
 public final class NetsCli implements Runnable {
