@@ -84,9 +84,9 @@ public final class IdeCli implements Callable<Integer> {
     static List<String> notes(StartOptions options) {
         List<String> out = new ArrayList<>();
         options.monitor().ifPresent(m -> out.add("robograph ide: the monitor (--monitor " + m
-                + ") is not available yet; opening its placeholder"));
+                + ") is not available yet; the IDE shows its placeholder"));
         if (!options.logs().isEmpty()) {
-            out.add("robograph ide: the play-logger (--play) is not available yet; opening its placeholder");
+            out.add("robograph ide: the play-logger (--play) is not available yet; the IDE shows its placeholder");
         }
         return out;
     }

@@ -1,0 +1,68 @@
+package org.robograph.ide.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.Properties;
+import org.junit.jupiter.api.Test;
+import org.robograph.ide.app.Mode;
+import org.robograph.ide.app.StartOptions;
+import picocli.CommandLine;
+
+class IdeCliTest {
+
+    static Properties linux() {
+        Properties p = new Properties();
+        p.setProperty("os.name", "Linux");
+        return p;
+    }
+
+    @Test
+    void noDisplayOnLinuxIsAClearProblem() {
+        assertThat(DisplayCheck.problem(Map.of(), linux())).get().asString()
+                .contains("no display").contains("DISPLAY").contains("xvfb-run");
+    }
+
+    @Test
+    void anX11OrWaylandDisplayIsEnough() {
+        assertThat(DisplayCheck.problem(Map.of("DISPLAY", ":0"), linux())).isEmpty();
+        assertThat(DisplayCheck.problem(Map.of("WAYLAND_DISPLAY", "wayland-0"), linux())).isEmpty();
+    }
+
+    @Test
+    void monocleNeedsNoDisplay() {
+        Properties p = linux();
+        p.setProperty("glass.platform", "Monocle");
+        assertThat(DisplayCheck.problem(Map.of(), p)).isEmpty();
+    }
+
+    @Test
+    void monitorAndPlayAreAcceptedAndSaidToBeNotAvailableYet() {
+        StartOptions o = new StartOptions(Optional.empty(), Optional.of("localhost:7000"),
+                List.of(Path.of("a.log.xml")), Optional.empty());
+        assertThat(IdeCli.notes(o)).hasSize(2).allMatch(n -> n.contains("not available yet"));
+        assertThat(o.initialMode()).isEqualTo(Mode.MONITOR);
+        assertThat(StartOptions.none().initialMode()).isEqualTo(Mode.EDITOR);
+    }
+
+    @Test
+    void badMonitorAddressIsAUsageError() {
+        StringWriter err = new StringWriter();
+        int code = new CommandLine(new IdeCli(new PrintWriter(err, true))).execute("--monitor", "nonsense");
+        assertThat(code).isEqualTo(2);
+        assertThat(err.toString()).contains("HOST:PORT");
+    }
+
+    @Test
+    void missingFileIsReported() {
+        StringWriter err = new StringWriter();
+        int code = new CommandLine(new IdeCli(new PrintWriter(err, true))).execute("no/such.net.xml");
+        assertThat(code).isEqualTo(1);
+        assertThat(err.toString()).contains("no such file");
+    }
+}
