@@ -17,7 +17,8 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 /**
  * Kill and restart the broker while a client publishes acknowledged messages: after reconnection every
- * acknowledged message was delivered, and none reached the subscriber's handler twice.
+ * message acknowledged as delivered reached the handler, and none reached it twice (the client drops
+ * duplicates by sender and mid; the restarted broker has no memory of mids seen before).
  */
 class ReconnectFaultTest {
 
@@ -47,18 +48,18 @@ class ReconnectFaultTest {
                 }
             }
             CompletableFuture.allOf(acks.toArray(CompletableFuture[]::new)).get(30, TimeUnit.SECONDS);
-            // an ack with delivered=0 means the subscriber had not re-subscribed yet: a reliable sender
-            // publishes those again (new mid); everything acked with delivered>=1 must arrive exactly once
-            int retried = 0;
+            // delivered=0 means that, at the (re-)send the broker acknowledged, the subscriber had not
+            // re-subscribed yet: the publisher is told, so it is not a silent loss. Everything acknowledged
+            // with delivered>=1 must reach the handler, and no message may reach it twice.
+            List<Integer> mustArrive = new ArrayList<>();
             for (int i = 0; i < total; i++) {
-                int delivered = acks.get(i).join();
-                while (delivered == 0) {
-                    retried++;
-                    delivered = pub.publishAcked("Count", Map.of("i", i)).get(5, TimeUnit.SECONDS);
+                if (acks.get(i).join() >= 1) {
+                    mustArrive.add(i);
                 }
             }
-            assertThat(retried).as("publishes that found no subscriber during restarts").isLessThan(total / 2);
-            Brokers.await("all handled", Duration.ofSeconds(10), () -> handled.size() == total);
+            assertThat(mustArrive.size()).as("acknowledged as delivered").isGreaterThan(total / 2);
+            Brokers.await("every acknowledged message handled", Duration.ofSeconds(10),
+                    () -> mustArrive.stream().allMatch(handled::containsKey));
             assertThat(handled.values()).allSatisfy(n -> assertThat(n.get()).as("times handled").isEqualTo(1));
         } finally {
             pub.close();

@@ -52,9 +52,9 @@ public final class AclHandler extends ChannelInboundHandlerAdapter {
             if (p.isEmpty()) {
                 String reason = "name '" + hello.name() + "' with this token is not admitted";
                 LOG.warn("event=unauthorized name={} remote={}", hello.name(), ctx.channel().remoteAddress());
+                hook.rejected(Optional.empty(), hello, reason);
                 ctx.writeAndFlush(new ServerFrame.Error(ErrorCode.UNAUTHORIZED, reason, Optional.of("hello")))
                         .addListener(ChannelFutureListener.CLOSE);
-                hook.rejected(Optional.empty(), hello, reason);
                 return;
             }
             ctx.channel().attr(Principal.KEY).set(p.get());
@@ -65,8 +65,8 @@ public final class AclHandler extends ChannelInboundHandlerAdapter {
         if (principal != null && msg instanceof ClientFrame frame && !rule.permits(principal, frame)) {
             String reason = describe(frame) + " is not permitted for " + principal.name();
             LOG.info("event=forbidden name={} user={} what=\"{}\"", principal.name(), principal.user(), reason);
-            ctx.write(new ServerFrame.Error(ErrorCode.FORBIDDEN, reason, Optional.of(ref(frame))));
             hook.rejected(Optional.of(principal), frame, reason);
+            ctx.write(new ServerFrame.Error(ErrorCode.FORBIDDEN, reason, Optional.of(ref(frame))));
             return;
         }
         ctx.fireChannelRead(msg);
