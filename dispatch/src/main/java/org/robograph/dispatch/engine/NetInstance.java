@@ -42,6 +42,7 @@ public final class NetInstance implements EvaluationContext {
     private final long[] marking;
     private final long[] candidates;
     private Set<String> changedVars;
+    private int[] stepBuffer = new int[0];
     private InstanceState state = InstanceState.QUEUED;
     private EndStatus endStatus;
     private String error;
@@ -276,23 +277,35 @@ public final class NetInstance implements EvaluationContext {
         if (cands == null) {
             return;
         }
-        boolean bound = false;
+        // the candidates are the transitions enabled when the step begins; a firing may disable later ones
+        int n = 0;
+        int[] taken = stepCandidates(cands.length);
         for (int t : cands) {
             if (!net.rule.isEnabled(marking, t)) {
                 continue;
             }
             Trigger.OnMessage trig = (Trigger.OnMessage) net.transitions[t].source.trigger().get();
-            boolean matches = trig.from().map(p -> NamePattern.matches(p, message.from())).orElse(m.inScope());
-            if (!matches) {
-                continue;
+            if (trig.from().map(p -> NamePattern.matches(p, message.from())).orElse(m.inScope())) {
+                taken[n++] = t;
             }
-            if (!bound) {
-                msg = message.data();
-                sender = message.from();
-                bound = true;
-            }
-            tryFire(t);
         }
+        if (n == 0) {
+            return;
+        }
+        msg = message.data();
+        sender = message.from();
+        for (int k = 0; k < n; k++) {
+            if (net.rule.isEnabled(marking, taken[k])) {
+                tryFire(taken[k]);
+            }
+        }
+    }
+
+    private int[] stepCandidates(int size) {
+        if (stepBuffer.length < size) {
+            stepBuffer = new int[size];
+        }
+        return stepBuffer;
     }
 
     private void handleTimer(String name) {
@@ -301,9 +314,16 @@ public final class NetInstance implements EvaluationContext {
         if (cands == null) {
             return;
         }
+        int n = 0;
+        int[] taken = stepCandidates(cands.length);
         for (int t : cands) {
             if (net.rule.isEnabled(marking, t)) {
-                tryFire(t);
+                taken[n++] = t;
+            }
+        }
+        for (int k = 0; k < n; k++) {
+            if (net.rule.isEnabled(marking, taken[k])) {
+                tryFire(taken[k]);
             }
         }
     }

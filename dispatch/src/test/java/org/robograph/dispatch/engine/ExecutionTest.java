@@ -127,6 +127,20 @@ class ExecutionTest {
     }
 
     @Test
+    void aTransitionEnabledByAnEarlierFiringOfTheSameEventWaitsForTheNextOne() {
+        PetriNet net = PetriNet.builder("N")
+                .markedPlace("p1").place("p2").place("p3")
+                .transition(transition("t1", 0, on("go"), null))
+                .transition(transition("t2", 0, on("go"), null))
+                .chain("p1", "t1", "p2").chain("p2", "t2", "p3")
+                .build();
+        TestRig rig = new TestRig(net).run("N", "n").send("go");
+        assertThat(rig.instance("n").orElseThrow().markedPlaces()).containsExactly("p2");
+        rig.send("go");
+        assertThat(rig.instance("n").orElseThrow().markedPlaces()).containsExactly("p3");
+    }
+
+    @Test
     void oneMessageFiresParallelBranches() {
         PetriNet net = PetriNet.builder("N")
                 .markedPlace("p1").markedPlace("p2").place("q1").place("q2")
