@@ -9,6 +9,9 @@ import org.robograph.agent.app.ModuleContext;
 import org.robograph.agent.app.RobotModule;
 import org.robograph.agent.app.RobotTime;
 import org.robograph.agent.can.CanBus;
+import org.robograph.agent.can.CanBusException;
+import org.robograph.agent.can.CanFilter;
+import org.robograph.agent.can.device.DeviceCodec;
 import org.robograph.agent.can.device.DeviceMessage;
 import org.robograph.agent.can.device.DeviceNode;
 import org.robograph.agent.can.device.HeartbeatMonitor;
@@ -56,13 +59,14 @@ public final class BaseServer extends RobotModule {
                 List.of(), false, "Motor controller flags, on change.");
         define("bumpers", Map.of("pressed", "list", "emergency_stop", "boolean"), List.of("pressed"), false,
                 "Pressed bumpers (front, right, rear, left) and the emergency-stop button, on change.");
-        define("hardware_fault", Map.of("node", "string", "reason", "string"), List.of("node", "reason"), false,
-                "A CAN node failed: silent longer than its heartbeat timeout, or reporting a fault.");
+        define("hardware_fault", Map.of("node", "string", "reason", "string", "silent_ms", "integer", "time", "number"),
+                List.of("node", "reason"), false,
+                "A CAN node failed: silent longer than its heartbeat timeout (silent_ms, robot time s), or reporting a fault.");
         define("hardware_recovered", Map.of("node", "string"), List.of("node"), false, "A node reported faulty is back.");
         monitor = new HeartbeatMonitor(context.time().clock(), new HeartbeatMonitor.Listener() {
             @Override
             public void silent(int nodeId, Duration silentFor) {
-                publish("hardware_fault", Map.of("node", nodeName(nodeId),
+                publish("hardware_fault", Map.of("node", nodeName(nodeId), "silent_ms", silentFor.toMillis(), "time", now(),
                         "reason", "no heartbeat for " + silentFor.toMillis() + " ms (timeout " + HEARTBEAT_TIMEOUT.toMillis() + " ms)"));
             }
 
@@ -75,8 +79,19 @@ public final class BaseServer extends RobotModule {
             monitor.watch(n.id(), HEARTBEAT_TIMEOUT);
         }
         on("velocity_command", m -> command(number(m.data(), "v", 0), number(m.data(), "w", 0)));
-        bus.onReceive(frame -> execute(() -> can.decode(frame).ifPresent(this::onDevice)));
-        timers.add(every(Duration.ofMillis(50), monitor::check));
+        try {
+            bus.setFilters(List.of(CanFilter.standard(DeviceCodec.ENCODER_ID), CanFilter.standard(DeviceCodec.MOTOR_STATUS_ID),
+                    CanFilter.standard(DeviceCodec.BUMPER_ID), CanFilter.standard(DeviceCodec.HEARTBEAT, 0x780)));
+        } catch (CanBusException e) {
+            throw new IllegalStateException(name() + ": cannot set CAN filters: " + e.getMessage(), e);
+        }
+        // heartbeats are taken and checked on the receiving and timer threads, so that a backlog of
+        // work on the module's thread cannot delay them or raise a false alarm
+        bus.onReceive(frame -> {
+            monitor.onFrame(frame);
+            execute(() -> can.decode(frame).ifPresent(this::onDevice));
+        });
+        timers.add(context.time().every(Duration.ofMillis(50), monitor::check));
         timers.add(every(Duration.ofMillis(100), this::repeatSetPoint));
         timers.add(every(Duration.ofMillis(250), () -> can.send(new DeviceMessage.Heartbeat(DeviceNode.AGENT.id(),
                 DeviceMessage.NodeState.OPERATIONAL, Math.round((now() - bootTime) * 1000) & 0xFFFF_FFFFL))));
@@ -117,7 +132,6 @@ public final class BaseServer extends RobotModule {
 
     private void onDevice(DeviceMessage m) {
         if (m instanceof DeviceMessage.Heartbeat h) {
-            monitor.heartbeat(h.nodeId());
             if (h.state() == DeviceMessage.NodeState.FAULT) {
                 publish("hardware_fault", Map.of("node", nodeName(h.nodeId()), "reason", "node reports fault state"));
             }

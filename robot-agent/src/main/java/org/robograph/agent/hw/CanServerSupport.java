@@ -25,6 +25,15 @@ final class CanServerSupport {
         this.bus = bus;
     }
 
+    /** Lets only frames with identifier {@code id} through to this server's node. */
+    static void filter(CanBus bus, int id) {
+        try {
+            bus.setFilters(java.util.List.of(org.robograph.agent.can.CanFilter.standard(id)));
+        } catch (CanBusException e) {
+            throw new IllegalStateException("cannot set CAN filters on " + bus.name() + ": " + e.getMessage(), e);
+        }
+    }
+
     Optional<DeviceMessage> decode(CanFrame frame) {
         try {
             return Optional.of(DeviceCodec.decode(frame));

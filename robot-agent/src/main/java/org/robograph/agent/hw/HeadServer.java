@@ -4,7 +4,9 @@ import java.util.List;
 import java.util.Map;
 import org.robograph.agent.app.ModuleContext;
 import org.robograph.agent.app.RobotModule;
+import static org.robograph.agent.hw.CanServerSupport.filter;
 import org.robograph.agent.can.CanBus;
+import org.robograph.agent.can.device.DeviceCodec;
 import org.robograph.agent.can.device.DeviceMessage;
 
 /** The head server ({@code robot/head}): {@code head_command{pan,tilt}} (degrees) to the pan/tilt unit, {@code head_position} back. */
@@ -27,6 +29,7 @@ public final class HeadServer extends RobotModule {
             int tilt = (int) Math.round(Math.max(-327, Math.min(327, number(m.data(), "tilt", 0))) * 100);
             can.send(new DeviceMessage.HeadCommand(pan, tilt));
         });
+        filter(bus, DeviceCodec.HEAD_POSITION_ID);
         bus.onReceive(frame -> execute(() -> can.decode(frame).ifPresent(m -> {
             if (m instanceof DeviceMessage.HeadPosition p) {
                 publish("head_position", Map.of("pan", p.panCentideg() / 100.0, "tilt", p.tiltCentideg() / 100.0,

@@ -6,7 +6,9 @@ import java.util.List;
 import java.util.Map;
 import org.robograph.agent.app.ModuleContext;
 import org.robograph.agent.app.RobotModule;
+import static org.robograph.agent.hw.CanServerSupport.filter;
 import org.robograph.agent.can.CanBus;
+import org.robograph.agent.can.device.DeviceCodec;
 import org.robograph.agent.can.device.DeviceMessage;
 
 /**
@@ -31,6 +33,7 @@ public final class SonarServer extends RobotModule {
     protected void onStart() {
         define("sonar", Map.of("ranges", "list"), List.of("ranges"), true,
                 "Sonar ring ranges in m from each sensor face (null: no echo); sensor i faces 2*pi*i/n from the heading.");
+        filter(bus, DeviceCodec.SONAR_ID);
         bus.onReceive(frame -> execute(() -> can.decode(frame).ifPresent(m -> {
             if (m instanceof DeviceMessage.SonarRanges s) {
                 onRanges(s);

@@ -29,11 +29,17 @@ final class RobotHarness implements AutoCloseable {
     static final String ROBOT = "r1";
     /** Simulated seconds per wall second: fast, yet leaving the control loop through the broker time to react. */
     static final double SPEED = 8;
+    static final List<String> RECORDED = List.of("End_Petri_Net", "Petri_Net_Accepted", "Petri_Net_Rejected", "set_goal",
+            "navigator_plan", "follow_path", "autonomous_stopped", "stop_robot", "say_text", "speech", "say_done",
+            "face_people", "head_command", "face_done", "hardware_fault", "hardware_recovered", "battery", "bumpers",
+            "motor_status");
 
     final BrokerServer broker;
     final SimulatedSystem system;
     final JipcClient client;
     final List<Message> received = new CopyOnWriteArrayList<>();
+    /** Simulated time (s) at which each recorded message arrived, by broker sequence number. */
+    final Map<Long, Double> arrivedAt = new ConcurrentHashMap<>();
     private final Map<String, CompletableFuture<Map<String, Object>>> ends = new ConcurrentHashMap<>();
 
     private RobotHarness(BrokerServer broker, SimulatedSystem system, JipcClient client) {
@@ -53,7 +59,10 @@ final class RobotHarness implements AutoCloseable {
             client = JipcClient.builder().address("127.0.0.1", broker.port()).name("test/harness").build();
             client.connect().get(10, TimeUnit.SECONDS);
             RobotHarness h = new RobotHarness(broker, system, client);
-            client.subscribe("*", ROBOT + "/*", h::onMessage);
+            // only the low-rate types: a test client that parsed every pose and sonar message would fall behind
+            for (String type : RECORDED) {
+                client.subscribe(type, ROBOT + "/*", h::onMessage);
+            }
             client.catalog().get(10, TimeUnit.SECONDS);
             return h;
         } catch (Exception | Error e) {
@@ -69,11 +78,8 @@ final class RobotHarness implements AutoCloseable {
     }
 
     private void onMessage(Message m) {
-        if (!m.type().equals("robot_pose") && !m.type().equals("odometry") && !m.type().equals("velocity_command")
-                && !m.type().equals("sonar") && !m.type().equals("ground_truth") && !m.type().equals("people")
-                && !m.type().equals("head_position") && !m.type().equals("Petri_Net_Status")) {
-            received.add(m);
-        }
+        arrivedAt.put(m.seq(), system.simulation().clock().elapsed().toNanos() / 1e9);
+        received.add(m);
         if (m.type().equals("End_Petri_Net") && m.data().get("id") instanceof String id) {
             ends.computeIfAbsent(id, k -> new CompletableFuture<>()).complete(m.data());
         }
@@ -95,8 +101,41 @@ final class RobotHarness implements AutoCloseable {
         return system.simulation().call(s -> s.robot(ROBOT).body().pose()).get(5, TimeUnit.SECONDS);
     }
 
+    /** Simulated seconds since the start, read between two steps. */
     double simTime() throws Exception {
         return system.simulation().call(s -> s.time()).get(5, TimeUnit.SECONDS);
+    }
+
+    /** Waits until the simulation has run {@code seconds}, up to {@code wallSeconds}. */
+    void awaitSimTime(double seconds, double wallSeconds) throws Exception {
+        long deadline = System.nanoTime() + (long) (wallSeconds * 1e9);
+        while (simTime() < seconds) {
+            if (System.nanoTime() > deadline) {
+                throw new AssertionError("simulation did not reach " + seconds + " s within " + wallSeconds + " s");
+            }
+            synchronized (this) {
+                wait(20);
+            }
+        }
+    }
+
+    /** The first recorded message of {@code type} whose data matches, waiting up to {@code wallSeconds}. */
+    Message await(String type, java.util.function.Predicate<Map<String, Object>> matching, double wallSeconds)
+            throws InterruptedException {
+        long deadline = System.nanoTime() + (long) (wallSeconds * 1e9);
+        while (true) {
+            for (Message m : received) {
+                if (m.type().equals(type) && matching.test(m.data())) {
+                    return m;
+                }
+            }
+            if (System.nanoTime() > deadline) {
+                throw new AssertionError("no " + type + " within " + wallSeconds + " s; got " + received);
+            }
+            synchronized (this) {
+                wait(20);
+            }
+        }
     }
 
     List<Message> messages(String type) {
