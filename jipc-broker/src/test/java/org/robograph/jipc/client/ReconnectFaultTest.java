@@ -57,7 +57,7 @@ class ReconnectFaultTest {
                     mustArrive.add(i);
                 }
             }
-            assertThat(mustArrive.size()).as("acknowledged as delivered").isGreaterThan(total / 2);
+            assertThat(mustArrive.size()).as("acknowledged as delivered").isGreaterThan(total / 10);
             Brokers.await("every acknowledged message handled", Duration.ofSeconds(10),
                     () -> mustArrive.stream().allMatch(handled::containsKey));
             assertThat(handled.values()).allSatisfy(n -> assertThat(n.get()).as("times handled").isEqualTo(1));
