@@ -1,21 +1,16 @@
 package org.robograph.dispatch.cli;
 
 import java.nio.file.Path;
-import java.time.Clock;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Optional;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
-import java.util.concurrent.Executors;
-import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 import org.robograph.dispatch.Dispatcher;
-import org.robograph.dispatch.DispatcherThread;
 import org.robograph.dispatch.LibraryNetSource;
+import org.robograph.dispatch.RealTimeDispatcher;
 import org.robograph.dispatch.bus.JipcBus;
-import org.robograph.dispatch.engine.ExecutorScheduler;
-import org.robograph.dispatch.journal.Journal;
-import org.robograph.dispatch.log.LogWriter;
 import org.robograph.jipc.client.JipcClient;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -94,46 +89,26 @@ public final class DispatchCommand implements Callable<Integer> {
                 Dispatcher.END, Dispatcher.STATUS)) {
             client.define(type, null, false, "RoboGraph dispatcher message (NET-FORMAT.md)");
         }
-        DispatcherThread loop = new DispatcherThread(name);
-        ScheduledExecutorService timers = Executors.newSingleThreadScheduledExecutor(r -> {
-            Thread t = new Thread(r, "dispatch-timers");
-            t.setDaemon(true);
-            return t;
-        });
         Dispatcher.Config config = Dispatcher.Config.named(name);
         if (scope != null) {
             config = config.withScope(scope);
         }
-        JipcBus bus = new JipcBus(client);
-        Dispatcher d = new Dispatcher(config, bus, Clock.systemUTC(), new ExecutorScheduler(timers, loop), loop, library);
-        LogWriter logWriter = null;
-        if (log != null) {
-            logWriter = new LogWriter(log, name, logMaxBytes, Clock.systemUTC());
-            d.addListener(logWriter);
+        RealTimeDispatcher rt;
+        try {
+            rt = RealTimeDispatcher.start(config, new JipcBus(client), library, Optional.ofNullable(log), logMaxBytes,
+                    Optional.ofNullable(journal));
+        } catch (RuntimeException e) {
+            System.err.println("robograph dispatch: cannot start: " + e.getMessage());
+            client.close();
+            return 1;
         }
-        if (journal != null) {
-            Journal j = new Journal(journal);
-            d.addListener(j);
-            int n;
-            try {
-                n = j.restoreInto(d);
-            } catch (RuntimeException e) {
-                System.err.println("robograph dispatch: cannot resume from " + j.file() + ": " + e.getMessage());
-                d.close();
-                loop.close();
-                timers.shutdownNow();
-                client.close();
-                return 1;
-            }
-            if (n > 0) {
-                System.err.println("robograph dispatch: resumed " + n + " task(s) from " + j.file());
-            }
-            timers.scheduleAtFixedRate(() -> d.execute(() -> j.refreshTimers(d)), 1, 1, TimeUnit.SECONDS);
+        if (rt.restored() > 0) {
+            System.err.println("robograph dispatch: resumed " + rt.restored() + " task(s) from " + journal);
         }
+        Dispatcher d = rt.dispatcher();
         running = d;
         System.err.println("robograph dispatch: " + name + " on " + broker + ", scope " + config.scope()
                 + ", nets " + library.library().names());
-        LogWriter lw = logWriter;
         Thread hook = new Thread(this::stop);
         Runtime.getRuntime().addShutdownHook(hook);
         stopped.await();
@@ -142,13 +117,8 @@ public final class DispatchCommand implements Callable<Integer> {
         } catch (IllegalStateException shuttingDown) {
             // the JVM is exiting: the hook is what stopped us
         }
-        d.close();
-        loop.close();
-        timers.shutdownNow();
+        rt.close();
         client.close();
-        if (lw != null) {
-            lw.close();
-        }
         return 0;
     }
 

@@ -5,17 +5,14 @@ import java.io.InputStreamReader;
 import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
-import java.time.Clock;
 import java.util.LinkedHashMap;
 import java.util.Map;
 import java.util.Optional;
-import java.util.concurrent.Executors;
 import org.robograph.dispatch.Dispatcher;
-import org.robograph.dispatch.DispatcherThread;
 import org.robograph.dispatch.LibraryNetSource;
+import org.robograph.dispatch.RealTimeDispatcher;
 import org.robograph.dispatch.bus.Bus;
 import org.robograph.dispatch.bus.InMemoryBus;
-import org.robograph.dispatch.engine.ExecutorScheduler;
 import org.robograph.dispatch.runner.Json;
 
 /**
@@ -30,14 +27,6 @@ public final class StdioDispatcherMain {
         Path journalDir = Path.of(args[0]);
         PrintStream out = new PrintStream(System.out, true, StandardCharsets.UTF_8);
         InMemoryBus bus = new InMemoryBus();
-        DispatcherThread loop = new DispatcherThread("r1");
-        ExecutorScheduler scheduler = new ExecutorScheduler(Executors.newSingleThreadScheduledExecutor(r -> {
-            Thread t = new Thread(r, "timers");
-            t.setDaemon(true);
-            return t;
-        }), loop);
-        Dispatcher d = new Dispatcher(Dispatcher.Config.named("r1/dispatch").withPublishStatus(false),
-                bus.client("r1/dispatch"), Clock.systemUTC(), scheduler, loop, LibraryNetSource.of(java.util.List.of()));
         Bus probe = bus.client("r1/test");
         probe.subscribe("*", "*", m -> {
             Map<String, Object> line = new LinkedHashMap<>();
@@ -49,9 +38,10 @@ public final class StdioDispatcherMain {
                 out.println(Json.write(line));
             }
         });
-        Journal journal = new Journal(journalDir);
-        d.addListener(journal);
-        int restored = journal.restoreInto(d);
+        RealTimeDispatcher rt = RealTimeDispatcher.start(Dispatcher.Config.named("r1/dispatch").withPublishStatus(false),
+                bus.client("r1/dispatch"), LibraryNetSource.of(java.util.List.of()), Optional.empty(), 0,
+                Optional.of(journalDir));
+        int restored = rt.restored();
         synchronized (out) {
             out.println(Json.write(Map.of("type", "ready", "restored", restored)));
         }
