@@ -1,0 +1,29 @@
+package org.robograph.sim.run;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.StringWriter;
+import java.util.Map;
+import java.util.Optional;
+import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
+import org.robograph.dispatch.LibraryNetSource;
+import org.robograph.nets.library.NetLibrary;
+import org.robograph.sim.kinematics.Pose;
+import org.robograph.sim.world.WorldReader;
+
+@Tag("socket")
+class SimulatedRunTest {
+    @Test
+    void goPointOnTheSimulatedRobotEndsReachedAndWritesTheTrace() throws Exception {
+        var world = new WorldReader().readResource("worlds/office.yaml");
+        var library = NetLibrary.builtIn();
+        StringWriter trace = new StringWriter();
+        SimulatedRun.Outcome out = SimulatedRun.run(SimulatedRun.Options.in(world).at(new Pose(4, 6, 0)).speed(8),
+                library.find("GO_POINT").orElseThrow(), Map.of("x", 6.0, "y", 6.0), new LibraryNetSource(library),
+                Optional.of(trace));
+        assertThat(out.ok()).as(out.toString()).isTrue();
+        assertThat(out.result()).contains("reached");
+        assertThat(trace.toString()).contains("\"started\"").contains("\"set_goal\"").contains("\"ended\"");
+    }
+}
