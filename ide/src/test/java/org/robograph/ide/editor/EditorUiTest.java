@@ -41,7 +41,7 @@ class EditorUiTest {
         editor = new EditorViewModel(MessageCatalog.builtIn(), NetLibrary.builtIn(), prompts,
                 new RecentFiles(dir.resolve("home/recent-files.txt")));
         view = new MainView(new MainViewModel(editor, StartOptions.none()));
-        stage.setScene(new javafx.scene.Scene(view, 1000, 640));
+        stage.setScene(new javafx.scene.Scene(view, 1200, 800));
         stage.show();
     }
 
@@ -64,13 +64,38 @@ class EditorUiTest {
                 .moveTo(at(robot, x2, y2)).release(MouseButton.PRIMARY);
     }
 
+    /** Scrolls the panel that holds the node so that the node is in view, as a user would. */
+    void reveal(FxRobot robot, String query) {
+        Node n = robot.lookup(query).match(Node::isVisible).query();
+        robot.interact(() -> {
+            Node p = n.getParent();
+            while (p != null && !(p instanceof javafx.scene.control.ScrollPane)) {
+                p = p.getParent();
+            }
+            if (p instanceof javafx.scene.control.ScrollPane sp) {
+                Node content = sp.getContent();
+                double y = content.sceneToLocal(n.localToScene(n.getBoundsInLocal())).getMinY();
+                double extra = content.getBoundsInLocal().getHeight() - sp.getViewportBounds().getHeight();
+                sp.setVvalue(extra <= 0 ? 0 : Math.max(0, Math.min(1, (y - 20) / extra)));
+            }
+        });
+        WaitForAsyncUtils.waitForFxEvents();
+    }
+
+    void clickIn(FxRobot robot, String query) {
+        reveal(robot, query);
+        robot.clickOn(query);
+    }
+
     /** Replaces the text of a field by typing, then presses Enter. */
     void type(FxRobot robot, String query, String text) {
+        reveal(robot, query);
         robot.clickOn(query).push(KeyCode.SHORTCUT, KeyCode.A);
         robot.write(text, 0).push(KeyCode.ENTER);
     }
 
     void chooseInCombo(FxRobot robot, String query, String value) {
+        reveal(robot, query);
         ComboBox<?> combo = robot.lookup(query).queryComboBox();
         robot.clickOn(combo);
         robot.clickOn(robot.lookup(".list-cell").match(n -> value.equals(((javafx.scene.control.ListCell<?>) n)
@@ -82,14 +107,28 @@ class EditorUiTest {
         clickAt(robot, x, y);
     }
 
-    void publish(FxRobot robot, String type, String... fieldValues) {
-        robot.clickOn("#action-add");
-        robot.clickOn("Publish");
+    /** Waits (with a deadline, no sleep) until the condition holds on the FX thread. */
+    static void waitUntil(java.util.concurrent.Callable<Boolean> condition) throws Exception {
+        WaitForAsyncUtils.waitFor(10, TimeUnit.SECONDS, () -> WaitForAsyncUtils.asyncFx(condition).get());
+    }
+
+    void addAction(FxRobot robot, String label) throws Exception {
+        clickIn(robot, "#action-add");
+        waitUntil(() -> robot.lookup(label).match(Node::isVisible).tryQuery().isPresent());
+        WaitForAsyncUtils.waitForFxEvents();
+        robot.clickOn(label);
+        waitUntil(() -> editor.properties().actionIndexProperty().get() >= 0);
+    }
+
+    void publish(FxRobot robot, String type, String... fieldValues) throws Exception {
+        addAction(robot, "Publish");
         type(robot, "#action-target .text-field", type);
+        waitUntil(() -> type.equals(editor.properties().actionForm().targetProperty().get()));
         for (int i = 0; i < fieldValues.length; i += 2) {
             type(robot, "#row-" + fieldValues[i], fieldValues[i + 1]);
         }
-        robot.clickOn("#action-apply");
+        clickIn(robot, "#action-apply");
+        waitUntil(() -> !editor.properties().actions().isEmpty());
     }
 
     @Test
@@ -112,7 +151,7 @@ class EditorUiTest {
         select(robot, 80, 60);
         type(robot, "#prop-id", "set_goal");
         type(robot, "#prop-name", "Set Goal");
-        robot.clickOn("#prop-marked");
+        clickIn(robot, "#prop-marked");
         publish(robot, "set_goal", "x", "params.x", "y", "params.y");
 
         select(robot, 80, 160);
@@ -123,7 +162,7 @@ class EditorUiTest {
         select(robot, 80, 260);
         type(robot, "#prop-id", "end");
         type(robot, "#prop-name", "END");
-        robot.clickOn("#prop-final");
+        clickIn(robot, "#prop-final");
 
         select(robot, 80, 110);
         type(robot, "#prop-id", "path");
@@ -136,9 +175,9 @@ class EditorUiTest {
         type(robot, "#prop-name", "STOP");
         chooseInCombo(robot, "#prop-trigger-kind", "MESSAGE");
         type(robot, "#prop-trigger-name .text-field", "autonomous_stopped");
-        robot.clickOn("#action-add").clickOn("Set variable");
+        addAction(robot, "Set variable");
         type(robot, "#row-value", "msg.reached ? 'reached' : 'not_reached'");
-        robot.clickOn("#action-apply");
+        clickIn(robot, "#action-apply");
 
         robot.clickOn("Net");
         type(robot, "#net-name", "GO_POINT_SIMPLE");
@@ -146,13 +185,13 @@ class EditorUiTest {
         javafx.scene.control.TextArea description = robot.lookup("#net-description").query();
         robot.interact(() -> description.setText(
                 "The paper's simple GO POINT: plan a path to (x, y), follow it, end when the base stops."));
-        robot.clickOn("#net-add-param");
+        clickIn(robot, "#net-add-param");
         type(robot, "#param-name-0", "x");
-        robot.clickOn("#net-add-param");
+        clickIn(robot, "#net-add-param");
         type(robot, "#param-name-1", "y");
-        robot.clickOn("#net-add-var");
+        clickIn(robot, "#net-add-var");
         type(robot, "#var-expr-0", "'none'");
-        robot.clickOn("#net-apply");
+        clickIn(robot, "#net-apply");
 
         Path out = dir.resolve("go_point_simple.net.xml");
         prompts.toSave = out;
