@@ -14,6 +14,9 @@
 
   <dependencies>
     <dependency><groupId>org.robograph</groupId><artifactId>robograph-dispatch</artifactId></dependency>
+    <!-- used directly: the JIPC client for every module, the nets library for the robot's dispatcher -->
+    <dependency><groupId>org.robograph</groupId><artifactId>jipc-broker</artifactId></dependency>
+    <dependency><groupId>org.robograph</groupId><artifactId>robograph-nets</artifactId></dependency>
     <dependency><groupId>net.java.dev.jna</groupId><artifactId>jna</artifactId></dependency>
     <dependency><groupId>org.slf4j</groupId><artifactId>slf4j-api</artifactId></dependency>
     <dependency><groupId>info.picocli</groupId><artifactId>picocli</artifactId></dependency>

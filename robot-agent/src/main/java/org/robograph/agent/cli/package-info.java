@@ -1,0 +1,2 @@
+/** The {@code ./robograph agent} command line. */
+package org.robograph.agent.cli;
