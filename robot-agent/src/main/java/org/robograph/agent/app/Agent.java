@@ -23,6 +23,7 @@ import org.robograph.agent.nav.RobotPose;
 import org.robograph.dispatch.Dispatcher;
 import org.robograph.dispatch.DispatcherThread;
 import org.robograph.dispatch.NetSource;
+import org.robograph.dispatch.bus.JipcBus;
 import org.robograph.dispatch.engine.Scheduler;
 import org.robograph.jipc.client.JipcClient;
 
@@ -80,7 +81,7 @@ public final class Agent implements AutoCloseable {
                 RobotTime.Cancellable t = time.schedule(Duration.ofNanos(Math.max(0, delayNanos)), () -> l.execute(task));
                 return t::cancel;
             };
-            Dispatcher d = new Dispatcher(Dispatcher.Config.named(name), new JipcDispatchBus(dc), time.clock(), scheduler,
+            Dispatcher d = new Dispatcher(Dispatcher.Config.named(name), new JipcBus(dc), time.clock(), scheduler,
                     loop, c.nets());
             dc.catalog().get(15, TimeUnit.SECONDS);
             return new Agent(Collections.unmodifiableList(modules), dc, loop, d);

@@ -1,0 +1,2 @@
+/** {@code ./robograph bench sim}: simulator speed and loopback CAN bus frame rate. */
+package org.robograph.bench.sim;
