@@ -178,11 +178,11 @@ public final class BrokerCli implements java.util.concurrent.Callable<Integer> {
     }
 
     public static void main(String[] args) {
-        if (System.getProperty("io.netty.leakDetection.level") == null) {
-            io.netty.util.ResourceLeakDetector.setLevel(io.netty.util.ResourceLeakDetector.Level.DISABLED);
-        }
         if (System.getProperty("logback.configurationFile") == null) {
             System.setProperty("logback.configurationFile", "jipc-broker-logback.xml");
+        }
+        if (System.getProperty("io.netty.leakDetection.level") == null) {
+            io.netty.util.ResourceLeakDetector.setLevel(io.netty.util.ResourceLeakDetector.Level.DISABLED);
         }
         System.exit(new CommandLine(new BrokerCli()).execute(args));
     }
