@@ -76,7 +76,12 @@ public final class IdeCli implements Callable<Integer> {
             return 2;
         }
         IdeApplication.configure(options);
-        Application.launch(IdeApplication.class);
+        try {
+            Application.launch(IdeApplication.class);
+        } catch (UnsupportedOperationException | IllegalStateException e) {
+            err.println("robograph ide: cannot open a window: " + e.getMessage());
+            return 2;
+        }
         return 0;
     }
 

@@ -60,7 +60,7 @@ public final class EditorView extends BorderPane {
             if (!sel.isEmpty()) {
                 vm.canvas().centreOn(sel.iterator().next(), canvasView.getWidth(), canvasView.getHeight());
             }
-        });
+        }, () -> side.getSelectionModel().select(1));
         setTop(new VBox(menus(), tools()));
         setCenter(split);
         setBottom(new VBox(problems, status));

@@ -56,6 +56,7 @@ public final class NetCanvasViewModel {
     private final Viewport viewport = new Viewport();
     private final RenderOverlay overlay = new RenderOverlay();
     private final HitTester hits = new HitTester();
+    private final Runnable documentListener = this::documentChanged;
 
     private Drag drag = Drag.NONE;
     private double pressX;
@@ -78,8 +79,11 @@ public final class NetCanvasViewModel {
         });
         stack.addListener((o, old, s) -> {
             selection.clear();
+            if (old != null) {
+                old.document().removeListener(documentListener);
+            }
             if (s != null) {
-                s.document().addListener(this::documentChanged);
+                s.document().addListener(documentListener);
             }
             requestRepaint();
         });

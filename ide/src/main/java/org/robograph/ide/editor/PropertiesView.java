@@ -10,8 +10,6 @@ import javafx.scene.control.CheckBox;
 import javafx.scene.control.ComboBox;
 import javafx.scene.control.Label;
 import javafx.scene.control.ListView;
-import javafx.scene.control.MenuButton;
-import javafx.scene.control.MenuItem;
 import javafx.scene.control.ScrollPane;
 import javafx.scene.control.Separator;
 import javafx.scene.control.TextField;
@@ -74,11 +72,21 @@ public final class PropertiesView extends ScrollPane {
         GridPane transition = grid();
         transition.addRow(0, new Label("Priority"), Forms.field("prop-priority", vm.priorityProperty(),
                 vm::commitPriority));
-        ComboBox<PropertiesViewModel.TriggerKind> trigger = new ComboBox<>();
-        trigger.setId("prop-trigger-kind");
-        trigger.getItems().setAll(PropertiesViewModel.TriggerKind.values());
-        trigger.valueProperty().bindBidirectional(vm.triggerKindProperty());
-        trigger.setOnAction(e -> vm.commitTrigger());
+        javafx.scene.control.ToggleGroup triggerGroup = new javafx.scene.control.ToggleGroup();
+        HBox trigger = new HBox(8);
+        for (PropertiesViewModel.TriggerKind k : PropertiesViewModel.TriggerKind.values()) {
+            javafx.scene.control.RadioButton b = new javafx.scene.control.RadioButton(
+                    k.name().charAt(0) + k.name().substring(1).toLowerCase());
+            b.setId("prop-trigger-" + k.name().toLowerCase());
+            b.setToggleGroup(triggerGroup);
+            b.setSelected(vm.triggerKindProperty().get() == k);
+            vm.triggerKindProperty().addListener((o, a, now) -> b.setSelected(now == k));
+            b.setOnAction(e -> {
+                vm.triggerKindProperty().set(k);
+                vm.commitTrigger();
+            });
+            trigger.getChildren().add(b);
+        }
         transition.addRow(1, new Label("Trigger"), trigger);
         ComboBox<String> type = new ComboBox<>();
         type.setId("prop-trigger-name");
@@ -125,13 +133,15 @@ public final class PropertiesView extends ScrollPane {
                 vm.editAction(i.intValue());
             }
         });
-        MenuButton add = new MenuButton("Add action");
+        javafx.scene.layout.FlowPane add = new javafx.scene.layout.FlowPane(4, 4);
         add.setId("action-add");
+        add.getChildren().add(new Label("Add:"));
         for (ActionKind k : ActionKind.values()) {
-            MenuItem item = new MenuItem(k.label());
-            item.setId("action-add-" + k.name().toLowerCase());
-            item.setOnAction(e -> vm.newAction(k));
-            add.getItems().add(item);
+            Button b = new Button(k.label());
+            b.setId("action-add-" + k.name().toLowerCase().replace('_', '-'));
+            b.setStyle("-fx-font-size: 11px;");
+            b.setOnAction(e -> vm.newAction(k));
+            add.getChildren().add(b);
         }
         Button remove = new Button("Remove");
         remove.setId("action-remove");
@@ -140,7 +150,7 @@ public final class PropertiesView extends ScrollPane {
         up.setOnAction(e -> vm.moveAction(list.getSelectionModel().getSelectedIndex(), -1));
         Button down = new Button("Down");
         down.setOnAction(e -> vm.moveAction(list.getSelectionModel().getSelectedIndex(), 1));
-        HBox buttons = new HBox(4, add, remove, up, down);
+        HBox buttons = new HBox(4, remove, up, down);
 
         ActionFormViewModel form = vm.actionForm();
         Label formTitle = new Label();
@@ -170,7 +180,7 @@ public final class PropertiesView extends ScrollPane {
                 Forms.problem("action-problem", form.problemProperty()), formRows, apply);
         HBox.setHgrow(target, Priority.ALWAYS);
         show(formBox, vm.actionIndexProperty().greaterThanOrEqualTo(0));
-        return new VBox(6, new Separator(), new Label("Actions"), list, buttons, formBox);
+        return new VBox(6, new Separator(), new Label("Actions"), list, add, buttons, formBox);
     }
 
     private void rebuildRows(ActionFormViewModel form) {

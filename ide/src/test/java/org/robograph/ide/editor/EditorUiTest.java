@@ -7,7 +7,6 @@ import java.nio.file.Path;
 import java.util.concurrent.TimeUnit;
 import javafx.geometry.Point2D;
 import javafx.scene.Node;
-import javafx.scene.control.ComboBox;
 import javafx.scene.input.KeyCode;
 import javafx.scene.input.MouseButton;
 import javafx.stage.Stage;
@@ -94,14 +93,6 @@ class EditorUiTest {
         robot.write(text, 0).push(KeyCode.ENTER);
     }
 
-    void chooseInCombo(FxRobot robot, String query, String value) {
-        reveal(robot, query);
-        ComboBox<?> combo = robot.lookup(query).queryComboBox();
-        robot.clickOn(combo);
-        robot.clickOn(robot.lookup(".list-cell").match(n -> value.equals(((javafx.scene.control.ListCell<?>) n)
-                .getText())).queryAs(Node.class));
-    }
-
     void select(FxRobot robot, double x, double y) {
         tool(robot, "select");
         clickAt(robot, x, y);
@@ -112,16 +103,13 @@ class EditorUiTest {
         WaitForAsyncUtils.waitFor(10, TimeUnit.SECONDS, () -> WaitForAsyncUtils.asyncFx(condition).get());
     }
 
-    void addAction(FxRobot robot, String label) throws Exception {
-        clickIn(robot, "#action-add");
-        waitUntil(() -> robot.lookup(label).match(Node::isVisible).tryQuery().isPresent());
-        WaitForAsyncUtils.waitForFxEvents();
-        robot.clickOn(label);
+    void addAction(FxRobot robot, String kind) throws Exception {
+        clickIn(robot, "#action-add-" + kind);
         waitUntil(() -> editor.properties().actionIndexProperty().get() >= 0);
     }
 
     void publish(FxRobot robot, String type, String... fieldValues) throws Exception {
-        addAction(robot, "Publish");
+        addAction(robot, "publish");
         type(robot, "#action-target .text-field", type);
         waitUntil(() -> type.equals(editor.properties().actionForm().targetProperty().get()));
         for (int i = 0; i < fieldValues.length; i += 2) {
@@ -167,15 +155,15 @@ class EditorUiTest {
         select(robot, 80, 110);
         type(robot, "#prop-id", "path");
         type(robot, "#prop-name", "Path");
-        chooseInCombo(robot, "#prop-trigger-kind", "MESSAGE");
+        clickIn(robot, "#prop-trigger-message");
         type(robot, "#prop-trigger-name .text-field", "navigator_plan");
 
         select(robot, 80, 210);
         type(robot, "#prop-id", "stop");
         type(robot, "#prop-name", "STOP");
-        chooseInCombo(robot, "#prop-trigger-kind", "MESSAGE");
+        clickIn(robot, "#prop-trigger-message");
         type(robot, "#prop-trigger-name .text-field", "autonomous_stopped");
-        addAction(robot, "Set variable");
+        addAction(robot, "set");
         type(robot, "#row-value", "msg.reached ? 'reached' : 'not_reached'");
         clickIn(robot, "#action-apply");
 

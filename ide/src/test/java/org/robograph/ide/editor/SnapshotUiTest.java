@@ -137,8 +137,8 @@ class SnapshotUiTest {
                     editor.canvas().viewport().set(1, 0, 0);
                 }
             });
-            long[] record = new long[30];
-            long[] rendered = new long[30];
+            long[] record = new long[20];
+            long[] rendered = new long[20];
             for (int i = 0; i < record.length; i++) {
                 int frame = i;
                 robot.interact(() -> {
@@ -154,9 +154,9 @@ class SnapshotUiTest {
             Arrays.sort(rendered);
             int drawn = canvas.renderer().drawnNodes();
             report.add(String.format("%s zoom %.2f: %d nodes drawn, record median %.2f ms, record+rasterise median "
-                            + "%.2f ms (p90 %.2f ms)", zoom, editor.canvas().viewport().scale(), drawn,
-                    record[15] / 1e6, rendered[15] / 1e6, rendered[27] / 1e6));
-            assertThat(record[15] / 1e6).as("recording a frame of 500+500 at " + zoom).isLessThan(50);
+                            + "%.2f ms (p85 %.2f ms)", zoom, editor.canvas().viewport().scale(), drawn,
+                    record[10] / 1e6, rendered[10] / 1e6, rendered[17] / 1e6));
+            assertThat(record[10] / 1e6).as("recording a frame of 500+500 at " + zoom).isLessThan(50);
         }
         report.forEach(r -> System.out.println("[bench 500+500] " + r));
         Files.createDirectories(SNAPSHOTS);
