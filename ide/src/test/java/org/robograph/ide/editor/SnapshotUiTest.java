@@ -93,6 +93,11 @@ class SnapshotUiTest {
         Files.write(SNAPSHOTS.resolve("canvas-go-point.png"), canvasPng[0]);
         assertThat(canvasPng[0]).startsWith(0x89, 'P', 'N', 'G');
         Files.writeString(SNAPSHOTS.resolve("go-point.svg"), editor.exportSvg());
+        robot.interact(() -> {
+            editor.canvas().select(org.robograph.ide.editor.document.ElementKey.place("set_goal"));
+            editor.properties().editAction(0);
+        });
+        assertThat(snapshot(robot, "editor-properties")).isGreaterThan(100);
     }
 
     @Test
