@@ -133,6 +133,9 @@ public final class PropertiesViewModel {
             kind.set(Kind.PLACE);
             marked.set(p.marked());
             isFinal.set(p.isFinal());
+            triggerKind.set(TriggerKind.IMMEDIATE);
+            triggerName.set("");
+            guard.set("");
         } else {
             TransitionNode t = (TransitionNode) n;
             kind.set(Kind.TRANSITION);

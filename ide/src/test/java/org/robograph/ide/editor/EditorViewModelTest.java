@@ -207,4 +207,17 @@ class EditorViewModelTest {
         assertThat(e.properties().commitId()).isFalse();
         assertThat(e.properties().idProblemProperty().get()).contains("taken");
     }
+
+    @Test
+    void placeActionsAreNotCheckedAgainstTheLastTransitionsMessage() {
+        EditorViewModel e = editor();
+        e.canvas().createNode(Tool.TRANSITION, 100, 100);
+        e.properties().triggerKindProperty().set(PropertiesViewModel.TriggerKind.MESSAGE);
+        e.properties().triggerNameProperty().set("navigator_plan");
+        e.properties().commitTrigger();
+        e.canvas().createNode(Tool.PLACE, 100, 200);
+        e.properties().newAction(ActionKind.LOG);
+        e.properties().actionForm().rows().get(0).valueProperty().set("msg.anything");
+        assertThat(e.properties().actionForm().rows().get(0).problemProperty().get()).doesNotContain("has no field");
+    }
 }
