@@ -15,11 +15,16 @@ import org.robograph.jipc.client.Message;
  * {@code robot_pose} on the map's occupancy grid inflated by the robot radius. {@code ok} is true when
  * there is a path to drive: to the goal, or ({@code exact} false) to the free point nearest to a goal
  * that lies inside an obstacle, so that GO_POINT goes on and ends {@code not_reached}; it is false when
- * there is no pose yet, or no free point near the goal, or no path at all.
+ * there is no pose (a goal waits up to {@link #POSE_WAIT} for the first one), or no free point near the goal, or no path at all.
  */
 public final class NavigatorModule extends RobotModule {
     private final AStarPlanner planner;
+    /** How long a goal waits for the first pose after the navigator started. */
+    public static final java.time.Duration POSE_WAIT = java.time.Duration.ofSeconds(3);
+
     private Optional<RobotPose> pose = Optional.empty();
+    private Message waiting;
+    private org.robograph.agent.app.RobotTime.Cancellable waitTimer;
 
     public NavigatorModule(ModuleContext context, AStarPlanner planner) {
         super(context, "navigator");
@@ -31,9 +36,33 @@ public final class NavigatorModule extends RobotModule {
         define("navigator_plan", Map.of("ok", "boolean", "path", "list", "exact", "boolean", "length", "number",
                         "goal", "map", "reason", "string"), List.of("ok", "path"), false,
                 "Answer to set_goal: ok when there is a path (list of [x, y], m) to the goal or, exact=false, to the free point nearest to it.");
-        on("robot_pose", m -> pose = Optional.of(new RobotPose(number(m.data(), "x", 0), number(m.data(), "y", 0),
-                number(m.data(), "theta", 0))));
-        on("set_goal", this::onGoal);
+        on("robot_pose", m -> {
+            pose = Optional.of(new RobotPose(number(m.data(), "x", 0), number(m.data(), "y", 0), number(m.data(), "theta", 0)));
+            if (waiting != null) {
+                Message goal = waiting;
+                waiting = null;
+                waitTimer.cancel();
+                onGoal(goal);
+            }
+        });
+        on("set_goal", m -> {
+            if (pose.isEmpty()) {
+                // just started: answer when the first pose arrives (or say there is none after a while)
+                waiting = m;
+                if (waitTimer != null) {
+                    waitTimer.cancel();
+                }
+                waitTimer = after(POSE_WAIT, () -> {
+                    if (waiting != null) {
+                        Message goal = waiting;
+                        waiting = null;
+                        onGoal(goal);
+                    }
+                });
+                return;
+            }
+            onGoal(m);
+        });
     }
 
     private void onGoal(Message m) {
@@ -53,7 +82,7 @@ public final class NavigatorModule extends RobotModule {
             out.put("ok", false);
             out.put("path", List.of());
             out.put("exact", false);
-            out.put("reason", "no robot_pose yet");
+            out.put("reason", "no robot_pose within " + POSE_WAIT.toSeconds() + " s");
             publish("navigator_plan", out);
             return;
         }

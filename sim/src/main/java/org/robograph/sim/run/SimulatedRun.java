@@ -59,6 +59,10 @@ public final class SimulatedRun {
             return new Options(world, robot, p, speed, groundTruth, wallTimeoutSeconds);
         }
 
+        public Options wallTimeout(double seconds) {
+            return new Options(world, robot, start, speed, groundTruth, seconds);
+        }
+
         public Options speed(double s) {
             return new Options(world, robot, start, s, groundTruth, wallTimeoutSeconds);
         }

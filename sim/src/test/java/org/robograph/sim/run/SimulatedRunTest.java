@@ -19,7 +19,7 @@ class SimulatedRunTest {
         var world = new WorldReader().readResource("worlds/office.yaml");
         var library = NetLibrary.builtIn();
         StringWriter trace = new StringWriter();
-        SimulatedRun.Outcome out = SimulatedRun.run(SimulatedRun.Options.in(world).at(new Pose(4, 6, 0)).speed(8),
+        SimulatedRun.Outcome out = SimulatedRun.run(SimulatedRun.Options.in(world).at(new Pose(4, 6, 0)).speed(8).wallTimeout(60),
                 library.find("GO_POINT").orElseThrow(), Map.of("x", 6.0, "y", 6.0), new LibraryNetSource(library),
                 Optional.of(trace));
         assertThat(out.ok()).as(out.toString()).isTrue();
