@@ -139,4 +139,17 @@ class RobotHardwareTest {
         assertThat(hw.battery().charging()).isTrue();
         assertThat(of(DeviceMessage.BatteryStatus.class)).last().satisfies(b -> assertThat(b.charging()).isTrue());
     }
+
+    @Test
+    void sameCommandsGiveTheSameFramesAndPose() throws Exception {
+        run(3, true, 300, 350);
+        List<DeviceMessage> first = List.copyOf(received);
+        var firstPose = robot.pose();
+        setUp();
+        received.clear();
+        now = 0;
+        run(3, true, 300, 350);
+        assertThat(received).isEqualTo(first);
+        assertThat(robot.pose()).isEqualTo(firstPose);
+    }
 }

@@ -9,6 +9,7 @@ import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.robograph.sim.kinematics.Pose;
 import org.robograph.sim.kinematics.Wheel;
+import org.robograph.sim.world.Vec2;
 
 /**
  * GO_POINT from the library on simulated robot r1 through the whole stack: dispatcher, JIPC, navigator,
@@ -55,5 +56,16 @@ class GoPointSystemTest {
                 .get(40, TimeUnit.SECONDS);
         assertThat(end).containsEntry("status", "ok").containsEntry("result", "timeout");
         assertThat(h.messages("stop_robot")).isNotEmpty();
+    }
+
+    @Test
+    void obstacleAppearingOnThePathStopsTheRobotShortOfItAndEndsNotReached() throws Exception {
+        h = RobotHarness.start(new Pose(4, 6, 0));
+        h.system.simulation().call(s -> s.world().addObstacle(new Vec2(6.5, 6.0), 0.3)).get(5, TimeUnit.SECONDS);
+        Map<String, Object> end = h.run("GO_POINT", "go4", Map.of("x", 9.0, "y", 6.0, "timeout", 60)).get(40, TimeUnit.SECONDS);
+        assertThat(end).containsEntry("status", "ok").containsEntry("result", "not_reached");
+        assertThat(h.await("autonomous_stopped", d -> true, 1).data().get("reason").toString()).startsWith("blocked");
+        assertThat(h.system.simulation().call(s -> s.robot(RobotHarness.ROBOT).body().collisions()).get()).isZero();
+        assertThat(h.truePose().x()).isBetween(5.5, 6.0);
     }
 }
