@@ -36,8 +36,46 @@ public interface SimulatorSupport {
         void close();
     }
 
-    /** The simulator on the class path, if any. */
+    /**
+     * The simulator on the class path, if any; failing that, in a source checkout (this class loaded from
+     * {@code robot-agent/target/classes}), the sibling {@code sim} module's build output, so that
+     * {@code ./robograph agent --sim} works although the launcher puts only this module on the class path.
+     */
     static Optional<SimulatorSupport> find() {
-        return ServiceLoader.load(SimulatorSupport.class).findFirst();
+        Optional<SimulatorSupport> s = ServiceLoader.load(SimulatorSupport.class).findFirst();
+        if (s.isPresent()) {
+            return s;
+        }
+        return siblingSimLoader().flatMap(l -> ServiceLoader.load(SimulatorSupport.class, l).findFirst());
+    }
+
+    private static Optional<ClassLoader> siblingSimLoader() {
+        try {
+            var source = SimulatorSupport.class.getProtectionDomain().getCodeSource();
+            if (source == null) {
+                return Optional.empty();
+            }
+            java.nio.file.Path classes = java.nio.file.Path.of(source.getLocation().toURI());
+            if (!classes.endsWith(java.nio.file.Path.of("robot-agent", "target", "classes"))) {
+                return Optional.empty();
+            }
+            java.nio.file.Path target = classes.getParent().getParent().getParent().resolve("sim").resolve("target");
+            if (!java.nio.file.Files.isDirectory(target.resolve("classes"))) {
+                return Optional.empty();
+            }
+            java.util.List<java.net.URL> urls = new java.util.ArrayList<>();
+            urls.add(target.resolve("classes").toUri().toURL());
+            java.nio.file.Path cp = target.resolve("runtime.classpath");
+            if (java.nio.file.Files.isRegularFile(cp)) {
+                for (String entry : java.nio.file.Files.readString(cp).strip().split(java.io.File.pathSeparator)) {
+                    if (!entry.isBlank()) {
+                        urls.add(java.nio.file.Path.of(entry).toUri().toURL());
+                    }
+                }
+            }
+            return Optional.of(new java.net.URLClassLoader(urls.toArray(java.net.URL[]::new), SimulatorSupport.class.getClassLoader()));
+        } catch (Exception e) {
+            return Optional.empty();
+        }
     }
 }

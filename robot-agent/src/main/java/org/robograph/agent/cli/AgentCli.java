@@ -137,6 +137,13 @@ public final class AgentCli implements Callable<Integer> {
         } catch (IllegalArgumentException e) {
             System.err.println("agent: " + e.getMessage());
             return 2;
+        } catch (org.robograph.agent.can.CanBusException e) {
+            System.err.println("agent: CAN bus: " + e.getMessage());
+            return 1;
+        } catch (java.util.concurrent.ExecutionException | java.util.concurrent.TimeoutException e) {
+            System.err.println("agent: cannot connect to the broker " + broker + ": "
+                    + (e.getCause() != null ? e.getCause().getMessage() : e.getMessage()));
+            return 1;
         }
         Runtime.getRuntime().addShutdownHook(new Thread(() -> {
             running.close();
