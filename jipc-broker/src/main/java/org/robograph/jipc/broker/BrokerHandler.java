@@ -105,7 +105,7 @@ final class BrokerHandler extends ChannelInboundHandlerAdapter {
         LOG.info("event=connect name={} user={} session={} remote={}", s.name(), principal.user(), s.sessionId(),
                 ctx.channel().remoteAddress());
         s.send(new ServerFrame.Welcome(1, s.name(), s.sessionId(), SERVER, broker.config().maxFrame(),
-                broker.config().idleTimeout().toMillis()));
+                broker.config().idleTimeout().toMillis(), principal.user(), principal.permissions().roles()));
     }
 
     private void malformed(ChannelHandlerContext ctx, ProtocolException problem) {

@@ -30,6 +30,7 @@ public final class BrokerServer implements AutoCloseable {
     private EventLoopGroup boss;
     private EventLoopGroup workers;
     private Channel serverChannel;
+    private AclHandler acl;
 
     private BrokerServer(BrokerConfig config) {
         this.config = config;
@@ -58,7 +59,7 @@ public final class BrokerServer implements AutoCloseable {
                 : Math.max(1, Runtime.getRuntime().availableProcessors() / 2);
         workers = new MultiThreadIoEventLoopGroup(threads, new DefaultThreadFactory("jipc-io", true),
                 NioIoHandler.newFactory());
-        AclHandler acl = config.acl().map(policy -> new AclHandler(policy, AccessRule.BY_PERMISSIONS,
+        acl = config.acl().map(policy -> new AclHandler(policy, AccessRule.BY_PERMISSIONS,
                 (principal, frame, reason) -> {
                     if (principal.isPresent()) {
                         broker.metrics().refusals.increment();
@@ -93,6 +94,29 @@ public final class BrokerServer implements AutoCloseable {
 
     public BrokerMetrics metrics() {
         return broker.metrics();
+    }
+
+    public BrokerConfig config() {
+        return config;
+    }
+
+    /** The I/O threads, for another transport (the web gateway) to share. */
+    public EventLoopGroup ioThreads() {
+        return workers;
+    }
+
+    /** The access-control stage (sharable) every transport puts before {@link #newConnectionHandler()}. */
+    public java.util.Optional<AclHandler> aclHandler() {
+        return java.util.Optional.ofNullable(acl);
+    }
+
+    /**
+     * The last stage of another transport's pipeline: {@code hello} first, then every frame to the broker.
+     * It expects parsed {@code ClientFrame}s (or {@code MalformedFrame}s) inbound and writes {@code ServerFrame}s
+     * and length-prefixed {@code ByteBuf}s outbound.
+     */
+    public io.netty.channel.ChannelHandler newConnectionHandler() {
+        return new BrokerHandler(broker);
     }
 
     /** The routing core, for another transport to attach to. */

@@ -178,6 +178,14 @@ public final class FrameWriter {
                 g.writeStringField("server", w.server());
                 g.writeNumberField("maxFrame", w.maxFrame());
                 g.writeNumberField("idleTimeoutMs", w.idleTimeoutMs());
+                if (!w.user().isEmpty()) {
+                    g.writeStringField("user", w.user());
+                    g.writeArrayFieldStart("roles");
+                    for (String r : w.roles()) {
+                        g.writeString(r);
+                    }
+                    g.writeEndArray();
+                }
             } else if (frame instanceof ServerFrame.Catalog c) {
                 id(g, "qid", c.qid());
                 g.writeArrayFieldStart("types");

@@ -7,11 +7,22 @@ import java.util.Optional;
 public sealed interface ServerFrame extends Frame {
 
     /**
-     * {@code welcome}: answers {@code hello}. {@code idleTimeoutMs} is an extension (JIPC.md allows
-     * compatible additions): a client that sends nothing for that long is closed, so it should ping.
+     * {@code welcome}: answers {@code hello}. {@code idleTimeoutMs}, {@code user} and {@code roles} are
+     * extensions (JIPC.md allows compatible additions): a client that sends nothing for
+     * {@code idleTimeoutMs} is closed, so it should ping; {@code user} is the ACL entry that admitted the
+     * client ({@code (open)} without an ACL) and {@code roles} its role names.
      */
-    record Welcome(int version, String name, String session, String server, int maxFrame, long idleTimeoutMs)
-            implements ServerFrame {
+    record Welcome(int version, String name, String session, String server, int maxFrame, long idleTimeoutMs,
+                   String user, List<String> roles) implements ServerFrame {
+        public Welcome {
+            roles = List.copyOf(roles);
+        }
+
+        /** A welcome without user and roles (as parsed from a broker that does not send them). */
+        public Welcome(int version, String name, String session, String server, int maxFrame, long idleTimeoutMs) {
+            this(version, name, session, server, maxFrame, idleTimeoutMs, "", List.of());
+        }
+
         @Override
         public String op() {
             return "welcome";

@@ -3,6 +3,7 @@ package org.robograph.jipc.broker.acl;
 import org.robograph.jipc.protocol.NamePattern;
 import org.robograph.jipc.protocol.TypePattern;
 
+import java.util.List;
 import java.util.Optional;
 
 /** What one connected client may do. Evaluated for every op it sends and every message it would receive. */
@@ -51,6 +52,11 @@ public interface Permissions {
     boolean mayReceive(String type, String from, boolean addressedToReceiver);
 
     boolean mayDefine(String type);
+
+    /** Names of the roles these permissions were granted by (empty for the open broker). */
+    default List<String> roles() {
+        return List.of();
+    }
 
     /** True when every check passes, so the router can skip them. */
     default boolean isUnrestricted() {

@@ -21,6 +21,7 @@ final class RolePermissions implements Permissions {
     private final List<Receive> subscribe = new ArrayList<>();
     private final List<TypePattern> define = new ArrayList<>();
     private final ConcurrentHashMap<String, Boolean> receiveCache = new ConcurrentHashMap<>();
+    private final List<String> roleNames = new ArrayList<>();
 
     RolePermissions(String name, List<AclPolicy.Role> roles) {
         int slash = name.indexOf('/');
@@ -32,7 +33,13 @@ final class RolePermissions implements Permissions {
                     s.from() == null ? null : NamePattern.parse(AclPolicy.bind(s.from(), name, root)),
                     Boolean.TRUE.equals(s.addressed()))));
             define.addAll(r.define());
+            roleNames.add(r.name());
         }
+    }
+
+    @Override
+    public List<String> roles() {
+        return List.copyOf(roleNames);
     }
 
     private static Send send(AclPolicy.SendRule s, String name, String root) {

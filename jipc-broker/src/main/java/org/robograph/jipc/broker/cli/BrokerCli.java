@@ -10,6 +10,8 @@ import org.robograph.jipc.broker.acl.AclPolicy;
 import org.robograph.jipc.broker.acl.TokenHasher;
 import org.robograph.jipc.client.JipcClient;
 import org.robograph.jipc.protocol.Json;
+import org.robograph.jipc.web.WebConfig;
+import org.robograph.jipc.web.WebGateway;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -63,6 +65,20 @@ public final class BrokerCli implements java.util.concurrent.Callable<Integer> {
     @Option(names = "--insecure", description = "Allow the open broker (no ACL) on a non-loopback address.")
     boolean insecure;
 
+    @Option(names = "--http-port", paramLabel = "PORT",
+            description = "Also serve the web monitor and JIPC over WebSocket (/ws) on this HTTP port.")
+    Integer httpPort;
+
+    @Option(names = "--http-origin", paramLabel = "ORIGIN",
+            description = "Another origin (e.g. https://ops.example.org) whose pages may open /ws; repeatable.")
+    java.util.List<String> httpOrigins = new java.util.ArrayList<>();
+
+    @Option(names = "--world", paramLabel = "FILE", description = "World map (YAML) the web monitor draws.")
+    File world;
+
+    @Option(names = "--nets", paramLabel = "DIR", description = "Folder of NAME.net.xml the web monitor draws and offers.")
+    File nets;
+
     @Override
     public Integer call() throws Exception {
         BrokerConfig.Builder b = BrokerConfig.builder().port(port).bind(bind).maxFrame(maxFrame).insecure(insecure)
@@ -96,12 +112,36 @@ public final class BrokerCli implements java.util.concurrent.Callable<Integer> {
             System.err.println("broker: " + e.getMessage());
             return 2;
         }
+        WebGateway web = null;
+        if (httpPort != null) {
+            WebConfig wc = WebConfig.of(httpPort).withOrigins(httpOrigins);
+            if (world != null) {
+                wc = wc.withWorld(world.toPath());
+            }
+            if (nets != null) {
+                wc = wc.withNets(nets.toPath());
+            }
+            try {
+                web = WebGateway.start(server, wc);
+            } catch (java.io.IOException | RuntimeException e) {
+                server.close();
+                System.err.println("broker: web gateway: " + e.getMessage());
+                return 2;
+            }
+        }
+        WebGateway gateway = web;
         CountDownLatch stopped = new CountDownLatch(1);
         Runtime.getRuntime().addShutdownHook(new Thread(() -> {
+            if (gateway != null) {
+                gateway.close();
+            }
             server.close();
             stopped.countDown();
         }, "jipc-shutdown"));
         System.out.println("jipc broker listening on " + bind + ":" + server.port());
+        if (gateway != null) {
+            System.out.println("web monitor on http://" + bind + ":" + gateway.port() + "/");
+        }
         System.out.flush();
         stopped.await();
         return 0;
