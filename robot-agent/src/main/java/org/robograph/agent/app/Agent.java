@@ -74,6 +74,17 @@ public final class Agent implements AutoCloseable {
             dc = JipcClient.builder().address(ctx.brokerHost(), ctx.brokerPort()).name(name)
                     .token(ctx.token().orElse(null)).build();
             dc.connect().get(15, TimeUnit.SECONDS);
+            // the dispatcher's own message types, so that the catalog (and the IDE palette, the web monitor) knows them
+            for (String[] t : new String[][] {
+                    {Dispatcher.RUN, "Request: run a net (net, id, owner, priority, mode, args)."},
+                    {Dispatcher.CANCEL, "Request: cancel a task (id, priority, reason)."},
+                    {Dispatcher.ACCEPTED, "A run request was accepted (id, queued position)."},
+                    {Dispatcher.REJECTED, "A run or cancel request was refused (id, reason)."},
+                    {Dispatcher.END, "A task ended (id, net, status ok|cancelled|error, result, error)."},
+                    {Dispatcher.STATUS, "A dispatcher status event (queued, started, fired, suspended, resumed, ended, dequeued)."},
+                    {Dispatcher.SNAPSHOT, "Query a dispatcher's state: loaded nets, instances, markings, queues."}}) {
+                dc.define(t[0], null, false, t[1]);
+            }
             loop = new DispatcherThread(name);
             DispatcherThread l = loop;
             RobotTime time = ctx.time();
