@@ -56,8 +56,17 @@ async function onWelcome(w) {
   // re-sync: every dispatcher the catalog knows, from its snapshot
   try {
     const types = await conn.catalog();
-    const snap = types.find(t => t.type === 'Petri_Net_Snapshot');
-    for (const d of (snap ? snap.subscribers : [])) syncDispatcher(d);
+    const names = new Set();
+    for (const t of types) {
+      if (t.type === 'Petri_Net_Snapshot' || t.type === 'Run_Petri_Net') (t.subscribers || []).forEach(n => names.add(n));
+      if (t.type === 'Petri_Net_Status') (t.publishers || []).forEach(n => names.add(n));
+    }
+    names.delete(w.name);
+    for (const d of names) syncDispatcher(d);
+    if (!names.size) {
+      // nobody listed: ask whoever serves snapshots; the reply names its dispatcher
+      conn.query('Petri_Net_Snapshot', {}).then(s => s.dispatcher && syncDispatcher(s.dispatcher)).catch(() => {});
+    }
   } catch (e) { /* a later status names the dispatcher */ }
 }
 
@@ -225,6 +234,7 @@ function run() {
   showError('');
   conn.publish('Run_Petri_Net', {net, id, args}, to);
   $('run-note').textContent = `requested ${net} as ${id}`;
+  $('run-note').dataset.requested = id;
 }
 
 function cancel(to, id) {
