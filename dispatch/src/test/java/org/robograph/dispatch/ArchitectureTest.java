@@ -1,5 +1,8 @@
 package org.robograph.dispatch;
 
+import static com.tngtech.archunit.base.DescribedPredicate.not;
+import static com.tngtech.archunit.core.domain.JavaClass.Predicates.resideInAPackage;
+import static com.tngtech.archunit.core.domain.JavaClass.Predicates.type;
 import static com.tngtech.archunit.lang.syntax.ArchRuleDefinition.noClasses;
 
 import com.tngtech.archunit.core.domain.JavaClasses;
@@ -21,9 +24,13 @@ class ArchitectureTest {
 
     @Test
     void onlyTheJipcBusAndTheCommandLineKnowJipc() {
+        // bus.NamePattern reuses the protocol's pure pattern matching so scopes match exactly as the broker does
         noClasses().that().resideOutsideOfPackage("org.robograph.dispatch.cli..")
                 .and().doNotHaveFullyQualifiedName("org.robograph.dispatch.bus.JipcBus")
-                .should().dependOnClassesThat().resideInAPackage("org.robograph.jipc..").check(MAIN);
+                .should().dependOnClassesThat(resideInAPackage("org.robograph.jipc..")
+                        .and(not(type(org.robograph.jipc.protocol.NamePattern.class)))
+                        .and(not(type(org.robograph.jipc.protocol.TypePattern.class))))
+                .check(MAIN);
     }
 
     @Test

@@ -1,23 +1,37 @@
 package org.robograph.dispatch.bus;
 
+import java.util.Map;
+import java.util.concurrent.ConcurrentHashMap;
+import org.robograph.jipc.protocol.TypePattern;
+
 /**
- * Client-name patterns of JIPC.md: a name whose last segment may be {@code *}, matching one or more
- * trailing segments ({@code r1/*} matches {@code r1/nav} and {@code r1/a/b}, not {@code r1}); {@code *}
- * matches every name.
+ * Client-name and type patterns exactly as the broker matches them (JIPC.md; the parsing and matching
+ * live in {@code org.robograph.jipc.protocol}), so the in-memory bus and trigger scopes agree with JIPC:
+ * {@code r1/*} matches {@code r1/nav} and {@code r1/a/b}, not {@code r1}; {@code *}{@code /dispatch} matches
+ * one segment; {@code *} matches every name. Parsed patterns are cached: they come from nets and configs.
  */
 public final class NamePattern {
+    private static final int CACHE_LIMIT = 4096;
+    private static final Map<String, org.robograph.jipc.protocol.NamePattern> NAMES = new ConcurrentHashMap<>();
+    private static final Map<String, TypePattern> TYPES = new ConcurrentHashMap<>();
+
     private NamePattern() {
     }
 
+    /** Whether {@code name} matches {@code pattern}; a malformed pattern matches nothing. */
     public static boolean matches(String pattern, String name) {
-        if (pattern.equals("*")) {
-            return true;
+        org.robograph.jipc.protocol.NamePattern parsed = NAMES.get(pattern);
+        if (parsed == null) {
+            try {
+                parsed = org.robograph.jipc.protocol.NamePattern.parse(pattern);
+            } catch (IllegalArgumentException e) {
+                return false;
+            }
+            if (NAMES.size() < CACHE_LIMIT) {
+                NAMES.put(pattern, parsed);
+            }
         }
-        if (pattern.endsWith("/*")) {
-            String prefix = pattern.substring(0, pattern.length() - 1);
-            return name.length() > prefix.length() && name.startsWith(prefix);
-        }
-        return pattern.equals(name);
+        return parsed.matches(name);
     }
 
     /** The namespace scope of a client: {@code r1/*} for {@code r1/dispatch}, {@code *} for a one-segment name. */
@@ -26,11 +40,19 @@ public final class NamePattern {
         return slash < 0 ? "*" : name.substring(0, slash) + "/*";
     }
 
-    /** Type patterns: a name, or a prefix ending in {@code *} ({@code Foo*}, {@code *}). */
+    /** Type patterns: a name, or a prefix ending in {@code *} ({@code Foo*}, {@code *}); malformed matches nothing. */
     public static boolean typeMatches(String pattern, String type) {
-        if (pattern.endsWith("*")) {
-            return type.startsWith(pattern.substring(0, pattern.length() - 1));
+        TypePattern parsed = TYPES.get(pattern);
+        if (parsed == null) {
+            try {
+                parsed = TypePattern.parse(pattern);
+            } catch (IllegalArgumentException e) {
+                return false;
+            }
+            if (TYPES.size() < CACHE_LIMIT) {
+                TYPES.put(pattern, parsed);
+            }
         }
-        return pattern.equals(type);
+        return parsed.matches(type);
     }
 }
