@@ -121,7 +121,8 @@ public final class RunCommand implements Callable<Integer> {
         }
     }
 
-    static Map<String, Object> parseArgs(List<String> args) {
+    /** {@code NAME=VALUE} pairs, VALUE as JSON when it parses, else a string; shared with {@code run --sim}. */
+    public static Map<String, Object> parseArgs(List<String> args) {
         Map<String, Object> out = new LinkedHashMap<>();
         for (String a : args) {
             int eq = a.indexOf('=');
