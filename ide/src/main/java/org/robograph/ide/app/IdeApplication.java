@@ -14,6 +14,13 @@ import org.robograph.nets.library.NetLibrary;
 /** The JavaFX application: builds the view models and the window from the {@link StartOptions}. */
 public final class IdeApplication extends Application {
     private static final AtomicReference<StartOptions> OPTIONS = new AtomicReference<>(StartOptions.none());
+    /** One daemon thread for the editor's analyses, so that the FX thread never explores a state space. */
+    private static final java.util.concurrent.ExecutorService ANALYSIS =
+            java.util.concurrent.Executors.newSingleThreadExecutor(r -> {
+                Thread t = new Thread(r, "robograph-analysis");
+                t.setDaemon(true);
+                return t;
+            });
 
     /** Sets the options the next launch uses (the CLI calls this before {@code launch}). */
     public static void configure(StartOptions options) {
@@ -32,7 +39,7 @@ public final class IdeApplication extends Application {
         MessageCatalog catalog = options.catalog().isPresent() ? MessageCatalog.read(options.catalog().get())
                 : MessageCatalog.builtIn();
         EditorViewModel editor = new EditorViewModel(catalog, NetLibrary.builtIn(), new DialogPrompts(() -> stage),
-                RecentFiles.inUserHome());
+                RecentFiles.inUserHome(), ANALYSIS, javafx.application.Platform::runLater);
         options.file().ifPresent(editor::open);
         MainViewModel vm = new MainViewModel(editor, options);
         MainView view = new MainView(vm);

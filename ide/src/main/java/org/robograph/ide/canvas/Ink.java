@@ -17,7 +17,9 @@ public enum Ink {
     DETAIL(0xFF6B7280),
     SELECTION(0xFF0EA5E9),
     SELECTION_BOX(0x330EA5E9),
-    PROBLEM(0xFFE11D48);
+    PROBLEM(0xFFE11D48),
+    HIGHLIGHT(0xFFF59E0B),
+    PLAYED_MARK(0xFF2563EB);
 
     private final int argb;
 

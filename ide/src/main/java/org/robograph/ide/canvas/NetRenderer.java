@@ -224,14 +224,18 @@ public final class NetRenderer {
             g.stroke(Ink.PROBLEM, 2, true);
             g.strokeCircle(cx, cy, r + 4 * s);
         }
+        if (overlay.highlighted.contains(p.key())) {
+            g.stroke(Ink.HIGHLIGHT, 3, false);
+            g.strokeCircle(cx, cy, r + 7 * s);
+        }
         g.stroke(selected ? Ink.SELECTION : p.isFinal() ? Ink.FINAL : Ink.OUTLINE, selected ? 3 : 1.8, false);
         g.strokeCircle(cx, cy, r);
         if (p.isFinal()) {
             g.stroke(Ink.FINAL, 1.2, false);
             g.strokeCircle(cx, cy, r - 3 * s);
         }
-        if (p.marked()) {
-            g.fill(Ink.MARK);
+        if (overlay.playedMarkingActive ? overlay.playedMarking.contains(p.id()) : p.marked()) {
+            g.fill(overlay.playedMarkingActive ? Ink.PLAYED_MARK : Ink.MARK);
             g.fillCircle(cx, cy, Shapes.MARK_RADIUS * s);
         }
     }
@@ -246,6 +250,11 @@ public final class NetRenderer {
         if (overlay.problems.contains(t.key())) {
             g.stroke(Ink.PROBLEM, 2, true);
             g.strokeRect(x - 4 * s, y - 4 * s, w + 8 * s, h + 8 * s);
+        }
+        if (overlay.highlighted.contains(t.key()) || overlay.playedMarkingActive
+                && overlay.firedTransition.equals(t.id())) {
+            g.stroke(Ink.HIGHLIGHT, 3, false);
+            g.strokeRect(x - 7 * s, y - 7 * s, w + 14 * s, h + 14 * s);
         }
         g.fill(selected ? Ink.SELECTION : Ink.TRANSITION);
         g.fillRect(x, y, w, h);

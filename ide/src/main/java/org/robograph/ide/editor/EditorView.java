@@ -26,20 +26,23 @@ import javafx.scene.input.KeyCombination;
 import javafx.scene.layout.BorderPane;
 import javafx.scene.layout.VBox;
 import org.robograph.ide.canvas.PngEncoder;
+import org.robograph.ide.editor.analysis.AnalysisView;
 
 /** The editor mode: menus, tool palette, canvas, property panels and the problems list. */
 public final class EditorView extends BorderPane {
     private final EditorViewModel vm;
     private final NetCanvasView canvasView;
     private final Optional<DialogPrompts> dialogs;
+    private TabPane side;
 
     public EditorView(EditorViewModel vm) {
         this.vm = vm;
         this.dialogs = vm.prompts() instanceof DialogPrompts d ? Optional.of(d) : Optional.empty();
         setId("editor");
         canvasView = new NetCanvasView(vm.canvas());
-        TabPane side = new TabPane(new Tab("Element", new PropertiesView(vm.properties())),
-                new Tab("Net", new NetPropertiesView(vm.netProperties())));
+        side = new TabPane(new Tab("Element", new PropertiesView(vm.properties())),
+                new Tab("Net", new NetPropertiesView(vm.netProperties())),
+                new Tab("Analysis", new AnalysisView(vm.analysis())));
         side.setId("side-tabs");
         side.getTabs().forEach(t -> t.setClosable(false));
         side.setPrefWidth(340);
@@ -55,6 +58,12 @@ public final class EditorView extends BorderPane {
         Label status = new Label();
         status.setId("status");
         status.textProperty().bind(vm.canvas().statusProperty());
+        Label saveCheck = new Label();
+        saveCheck.setId("save-check");
+        saveCheck.textProperty().bind(vm.saveCheckProperty());
+        javafx.scene.layout.Region gap = new javafx.scene.layout.Region();
+        javafx.scene.layout.HBox.setHgrow(gap, javafx.scene.layout.Priority.ALWAYS);
+        javafx.scene.layout.HBox statusBar = new javafx.scene.layout.HBox(status, gap, saveCheck);
         ProblemsView problems = new ProblemsView(vm.problems(), () -> {
             var sel = vm.canvas().selection();
             if (!sel.isEmpty()) {
@@ -63,7 +72,7 @@ public final class EditorView extends BorderPane {
         }, () -> side.getSelectionModel().select(1));
         setTop(new VBox(menus(), tools()));
         setCenter(split);
-        setBottom(new VBox(problems, status));
+        setBottom(new VBox(problems, statusBar));
         canvasView.setOnKeyPressed(e -> {
             if (e.getCode() == KeyCode.DELETE || e.getCode() == KeyCode.BACK_SPACE) {
                 vm.canvas().deleteSelection();
@@ -138,7 +147,10 @@ public final class EditorView extends BorderPane {
                 item("Auto-layout", "view-layout", "Shortcut+L",
                         () -> vm.canvas().autoLayout(canvasView.getWidth(), canvasView.getHeight())),
                 snap);
-        MenuBar bar = new MenuBar(file, edit, view);
+        Menu analysis = new Menu("Analysis");
+        analysis.setId("menu-analysis");
+        analysis.getItems().add(item("Analyze", "analysis-analyze", "F5", this::analyze));
+        MenuBar bar = new MenuBar(file, edit, view, analysis);
         bar.setId("editor-menus");
         return bar;
     }
@@ -190,8 +202,19 @@ public final class EditorView extends BorderPane {
         redo.setId("redo");
         redo.disableProperty().bind(vm.canRedoProperty().not());
         redo.setOnAction(e -> vm.redo());
-        bar.getItems().addAll(new javafx.scene.control.Separator(), undo, redo);
+        Button analyze = new Button("Analyze");
+        analyze.setId("analyze");
+        analyze.disableProperty().bind(vm.analysis().runningProperty());
+        analyze.setOnAction(e -> analyze());
+        bar.getItems().addAll(new javafx.scene.control.Separator(), undo, redo,
+                new javafx.scene.control.Separator(), analyze);
         return bar;
+    }
+
+    /** The Analyze command: shows the Analysis panel and runs the bounded analysis. */
+    private void analyze() {
+        side.getSelectionModel().select(2);
+        vm.analysis().analyze();
     }
 
     /** The canvas as it is on screen, as PNG bytes. */

@@ -9,6 +9,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
+import java.util.concurrent.Executor;
 import javafx.beans.property.BooleanProperty;
 import javafx.beans.property.ObjectProperty;
 import javafx.beans.property.SimpleBooleanProperty;
@@ -29,6 +30,8 @@ import org.robograph.ide.editor.document.NetDocument;
 import org.robograph.ide.editor.document.NetNode;
 import org.robograph.ide.editor.document.PlaceNode;
 import org.robograph.ide.editor.document.UndoStack;
+import org.robograph.ide.editor.analysis.AnalysisProblem;
+import org.robograph.ide.editor.analysis.AnalysisViewModel;
 import org.robograph.nets.library.NetLibrary;
 import org.robograph.nets.model.PetriNet;
 import org.robograph.nets.model.Position;
@@ -57,8 +60,20 @@ public final class EditorViewModel {
     private final PropertiesViewModel properties;
     private final NetPropertiesViewModel netProperties;
     private final ProblemsViewModel problems;
+    private final AnalysisViewModel analysis;
+    private final StringProperty saveCheck = new SimpleStringProperty("");
 
+    /** Analyses run on the calling thread (tests, tools); the application passes executors. */
     public EditorViewModel(MessageCatalog catalog, NetLibrary library, EditorPrompts prompts, RecentFiles recentFiles) {
+        this(catalog, library, prompts, recentFiles, Runnable::run, Runnable::run);
+    }
+
+    /**
+     * @param background runs analyses (Analyze and after each save)
+     * @param ui         applies their results: the FX thread
+     */
+    public EditorViewModel(MessageCatalog catalog, NetLibrary library, EditorPrompts prompts, RecentFiles recentFiles,
+                           Executor background, Executor ui) {
         this.catalog = catalog;
         this.library = library;
         this.prompts = prompts;
@@ -66,6 +81,8 @@ public final class EditorViewModel {
         this.properties = new PropertiesViewModel(stack::get, catalog, library);
         this.netProperties = new NetPropertiesViewModel(stack::get);
         this.problems = new ProblemsViewModel(canvas::select);
+        this.analysis = new AnalysisViewModel(() -> stack.get().document().toNet(), canvas, library::find,
+                background, ui);
         canvas.stackProperty().bind(stack);
         properties.onRenamed(canvas::select);
         canvas.selection().addListener((SetChangeListener<ElementKey>) c -> properties.show(canvas.selection()));
@@ -76,6 +93,9 @@ public final class EditorViewModel {
     private void setDocument(NetDocument doc, Path path) {
         UndoStack s = new UndoStack(doc);
         s.addListener(this::stackChanged);
+        analysis.reset();
+        problems.setAnalysisWarnings(List.of());
+        saveCheck.set("");
         file.set(path);
         stack.set(s);
         stackChanged();
@@ -93,6 +113,7 @@ public final class EditorViewModel {
         canvas.setProblemElements(problems.refresh(s.document(), catalog));
         properties.reload();
         netProperties.reload();
+        analysis.documentChanged();
     }
 
     // ---------------- files ----------------
@@ -206,7 +227,31 @@ public final class EditorViewModel {
             return false;
         }
         stack.get().markSaved();
+        checkAfterSave(path);
         return true;
+    }
+
+    /**
+     * Validation on save: a bounded analysis of what was written. Its problems (and an incomplete
+     * exploration) are listed as warnings in the problems panel, everything (races too) in the Analysis
+     * panel; the save itself is never held up or refused.
+     */
+    private void checkAfterSave(Path path) {
+        saveCheck.set("Saved " + path.getFileName() + "; analysing...");
+        analysis.analyze(AnalysisViewModel.SAVE_LIMITS, rows -> {
+            List<ProblemRow> warnings = new ArrayList<>();
+            for (AnalysisProblem p : rows) {
+                if (p.severity() != AnalysisProblem.Severity.PROBLEM && p.kind() != AnalysisProblem.Kind.INCOMPLETE) {
+                    continue; // races are listed in the Analysis panel; an unanalysable net is in the validation rows
+                }
+                warnings.add(new ProblemRow(p.elements().stream().findFirst(), "analysis at save: " + p.title(),
+                        ProblemRow.Severity.WARNING));
+            }
+            problems.setAnalysisWarnings(warnings);
+            saveCheck.set("Saved " + path.getFileName() + "; " + (warnings.isEmpty() ? "the analysis found no problem"
+                    : "the analysis warns: " + warnings.size() + (warnings.size() == 1 ? " item" : " items")
+                    + " (see Problems and Analysis)"));
+        });
     }
 
     private void remember(Path path) {
@@ -278,6 +323,15 @@ public final class EditorViewModel {
 
     public ProblemsViewModel problems() {
         return problems;
+    }
+
+    public AnalysisViewModel analysis() {
+        return analysis;
+    }
+
+    /** What the analysis after the last save said, for the status bar. */
+    public StringProperty saveCheckProperty() {
+        return saveCheck;
     }
 
     public MessageCatalog catalog() {

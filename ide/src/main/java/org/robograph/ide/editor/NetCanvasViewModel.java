@@ -144,6 +144,42 @@ public final class NetCanvasViewModel {
         requestRepaint();
     }
 
+    /** Elements the analysis points at (drawn with an amber outline); empty to clear. */
+    public void setHighlighted(Set<ElementKey> keys) {
+        overlay.highlighted.clear();
+        overlay.highlighted.addAll(keys);
+        requestRepaint();
+    }
+
+    public Set<ElementKey> highlighted() {
+        return Set.copyOf(overlay.highlighted);
+    }
+
+    /**
+     * Shows {@code marked} (place ids) instead of the document's initial marks, with the transition
+     * {@code fired} that led to it outlined; the document is not changed.
+     */
+    public void showPlayedMarking(Set<String> marked, Optional<String> fired) {
+        overlay.playedMarkingActive = true;
+        overlay.playedMarking.clear();
+        overlay.playedMarking.addAll(marked);
+        overlay.firedTransition = fired.orElse("");
+        requestRepaint();
+    }
+
+    /** Back to drawing the document's own marks. */
+    public void clearPlayedMarking() {
+        overlay.playedMarkingActive = false;
+        overlay.playedMarking.clear();
+        overlay.firedTransition = "";
+        requestRepaint();
+    }
+
+    /** The marking shown instead of the document's marks, if one is. */
+    public Optional<Set<String>> playedMarking() {
+        return overlay.playedMarkingActive ? Optional.of(Set.copyOf(overlay.playedMarking)) : Optional.empty();
+    }
+
     private double tolerance() {
         return HIT_PIXELS / viewport.scale();
     }

@@ -17,10 +17,13 @@ import org.robograph.nets.validation.NetValidator;
 
 /**
  * The problems panel: the net validator's problems plus the catalog checks, refreshed after every
- * edit. Choosing a row selects its element.
+ * edit, followed by the warnings of the last analysis on save (kept until the next save). Choosing a
+ * row selects its element.
  */
 public final class ProblemsViewModel {
     private final ObservableList<ProblemRow> rows = FXCollections.observableArrayList();
+    private List<ProblemRow> validation = List.of();
+    private List<ProblemRow> analysisWarnings = List.of();
     private final Consumer<ElementKey> select;
 
     public ProblemsViewModel(Consumer<ElementKey> select) {
@@ -38,10 +41,27 @@ public final class ProblemsViewModel {
             list.add(new ProblemRow(keyOf(doc, p.element()), p.message()));
         }
         list.addAll(CatalogChecks.check(doc, catalog));
-        rows.setAll(list);
+        validation = List.copyOf(list);
+        showRows();
         Set<ElementKey> keys = new HashSet<>();
         list.forEach(r -> r.element().ifPresent(keys::add));
         return keys;
+    }
+
+    /** Replaces the warnings of the analysis on save (shown after the validation problems). */
+    public void setAnalysisWarnings(List<ProblemRow> warnings) {
+        analysisWarnings = List.copyOf(warnings);
+        showRows();
+    }
+
+    public List<ProblemRow> analysisWarnings() {
+        return analysisWarnings;
+    }
+
+    private void showRows() {
+        List<ProblemRow> all = new ArrayList<>(validation);
+        all.addAll(analysisWarnings);
+        rows.setAll(all);
     }
 
     /** Selects the element a row names; false when it names none (a net-level problem). */

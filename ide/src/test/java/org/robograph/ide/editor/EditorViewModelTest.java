@@ -220,4 +220,32 @@ class EditorViewModelTest {
         e.properties().actionForm().rows().get(0).valueProperty().set("msg.anything");
         assertThat(e.properties().actionForm().rows().get(0).problemProperty().get()).doesNotContain("has no field");
     }
+
+    @Test
+    void saveRunsTheBoundedAnalysisAndWarnsWithoutRefusing() throws Exception {
+        EditorViewModel e = editor();
+        e.openNet(org.robograph.ide.editor.analysis.TypicalNets.stuck());
+        Path out = dir.resolve("stuck.net.xml");
+
+        assertThat(e.saveAs(out)).isTrue();
+
+        assertThat(Files.readString(out)).contains("name=\"STUCK\"");
+        assertThat(e.dirtyProperty().get()).isFalse();
+        assertThat(e.problems().rows()).filteredOn(r -> r.severity() == ProblemRow.Severity.WARNING)
+                .extracting(ProblemRow::message).anyMatch(m -> m.startsWith("analysis at save: Deadlock"));
+        assertThat(e.analysis().report().orElseThrow().states())
+                .isLessThanOrEqualTo(org.robograph.ide.editor.analysis.AnalysisViewModel.SAVE_LIMITS.maxStates());
+        assertThat(e.saveCheckProperty().get()).contains("warns");
+    }
+
+    @Test
+    void saveOfACleanNetLeavesNoWarning() throws Exception {
+        EditorViewModel e = editor();
+        e.open(libraryFile("GO_POINT"));
+
+        assertThat(e.saveAs(dir.resolve("go.net.xml"))).isTrue();
+
+        assertThat(e.problems().analysisWarnings()).isEmpty();
+        assertThat(e.saveCheckProperty().get()).contains("no problem");
+    }
 }
