@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <net xmlns="urn:robograph:net:1" name="GO_POINT">
-  <description>Drive to (x, y); return 'reached', 'not_reached' or 'timeout'.</description>
+  <description>Drive to (x, y); return 'reached', 'not_reached' (also when no path is found) or 'timeout'.</description>
   <parameters>
     <param name="x" type="number"/>
     <param name="y" type="number"/>
@@ -27,6 +27,11 @@
       <guard>msg.ok</guard>
       <start-timer name="go" seconds="params.timeout"/>
     </transition>
+    <transition id="no_path" name="No Path" x="160" y="110">
+      <on type="navigator_plan"/>
+      <guard>!msg.ok</guard>
+      <set var="return">'not_reached'</set>
+    </transition>
     <transition id="stop" name="STOP" x="20" y="220">
       <on type="autonomous_stopped"/>
       <guard>msg.reached</guard>
@@ -46,6 +51,8 @@
   <arcs>
     <arc from="set_goal" to="path"/>
     <arc from="path" to="go"/>
+    <arc from="set_goal" to="no_path"/>
+    <arc from="no_path" to="end"/>
     <arc from="go" to="stop"/>
     <arc from="go" to="no_goal"/>
     <arc from="go" to="time_out"/>

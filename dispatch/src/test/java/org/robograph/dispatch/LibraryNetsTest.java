@@ -31,6 +31,13 @@ class LibraryNetsTest {
     }
 
     @Test
+    void goPointEndsNotReachedWhenTheNavigatorFindsNoPath() {
+        TestRig rig = rig().run("GO_POINT", "g", "x", 1, "y", 2).send("navigator_plan", "ok", false);
+        assertThat(rig.types()).doesNotContain("follow_path");
+        assertThat(rig.end("g")).containsEntry("status", "ok").containsEntry("result", "not_reached");
+    }
+
+    @Test
     void goPointTimesOutAndStopsTheRobot() {
         TestRig rig = rig().run("GO_POINT", "g", "x", 1, "y", 2, "timeout", 30).send("navigator_plan", "ok", true);
         rig.advance(29.9);

@@ -40,7 +40,8 @@ class NetReaderTest {
                 0, Optional.of(Trigger.OnMessage.of("navigator_plan")), Optional.of(Expr.of("msg.ok")),
                 List.of(new Action.StartTimer("go", Expr.of("params.timeout")))));
         assertThat(net.transition("time_out").flatMap(Transition::trigger)).contains(new Trigger.OnTimer("go"));
-        assertThat(net.arcs()).hasSize(8).contains(Arc.of("go", "time_out"));
+        assertThat(net.transition("no_path").flatMap(Transition::guard)).contains(Expr.of("!msg.ok"));
+        assertThat(net.arcs()).hasSize(10).contains(Arc.of("go", "time_out"), Arc.of("no_path", "end"));
     }
 
     @Test
