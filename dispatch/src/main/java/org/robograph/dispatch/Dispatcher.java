@@ -55,6 +55,8 @@ public final class Dispatcher {
     public static final String END = "End_Petri_Net";
     public static final String STATUS = "Petri_Net_Status";
     public static final String SNAPSHOT = "Petri_Net_Snapshot";
+    /** Query {@code {hash}} answered with {@code {hash, name, xml}}: the canonical XML of a net the snapshot lists. */
+    public static final String DEFINITION = "Petri_Net_Definition";
 
     /** Settings: the name on the bus, the sender scope, read-only globals, whether to broadcast status. */
     public record Config(String name, String scope, Map<String, Object> globals, boolean publishStatus) {
@@ -101,7 +103,9 @@ public final class Dispatcher {
     private final ArrayDeque<Runnable> local = new ArrayDeque<>();
     private final Map<String, String> loadedNets = new LinkedHashMap<>();
     private final Map<PetriNet, String> hashes = new HashMap<>();
+    private final Map<String, PetriNet> netsByHash = new HashMap<>();
     private final Bus.Subscription querySub;
+    private final Bus.Subscription definitionSub;
     private long seq;
     private long generatedIds;
     private boolean draining;
@@ -117,6 +121,7 @@ public final class Dispatcher {
             subscribeType(type, "*");
         }
         querySub = bus.serveQueries(SNAPSHOT, q -> snapshotFromAnyThread());
+        definitionSub = bus.serveQueries(DEFINITION, this::definitionFromAnyThread);
     }
 
     public Config config() {
@@ -194,6 +199,27 @@ public final class Dispatcher {
         }
     }
 
+    /** The canonical XML of a loaded net, by the content hash the snapshot and statuses give. */
+    public CompletableFuture<Optional<Map<String, Object>>> definition(String hash) {
+        CompletableFuture<Optional<Map<String, Object>>> f = new CompletableFuture<>();
+        loop.execute(() -> f.complete(Optional.ofNullable(netsByHash.get(hash))
+                .map(net -> Map.of("hash", hash, "name", net.name(), "xml", NetText.of(net)))));
+        return f;
+    }
+
+    private Map<String, Object> definitionFromAnyThread(BusMessage query) {
+        Object hash = query.data().get("hash");
+        if (!(hash instanceof String h)) {
+            return Map.of("error", "Petri_Net_Definition needs a string field 'hash'");
+        }
+        try {
+            return definition(h).get(5, java.util.concurrent.TimeUnit.SECONDS)
+                    .orElseGet(() -> Map.of("error", "no net with hash '" + h + "' was loaded by " + name()));
+        } catch (Exception e) {
+            return Map.of("error", String.valueOf(e.getMessage()));
+        }
+    }
+
     /** Active instance by id (loop thread). */
     public Optional<NetInstance> instance(String id) {
         return Optional.ofNullable(instances.get(id));
@@ -211,6 +237,7 @@ public final class Dispatcher {
     /** Stops subscriptions and timers; instances are left as they are (a journal may resume them). */
     public void close() {
         querySub.close();
+        definitionSub.close();
         subscriptions.values().forEach(m -> m.values().forEach(Bus.Subscription::close));
         subscriptions.clear();
     }
@@ -726,6 +753,7 @@ public final class Dispatcher {
         }
         if (!loadedNets.containsKey(hash)) {
             loadedNets.put(hash, net.name());
+            netsByHash.put(hash, net);
             for (DispatcherListener l : listeners) {
                 l.onNetLoaded(net, hash);
             }

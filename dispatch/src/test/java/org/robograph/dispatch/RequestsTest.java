@@ -292,4 +292,16 @@ public class RequestsTest {
         assertThat(s.instances().get(0).marking()).containsExactly("busy");
         assertThat(rig.bus.query("ide/x", Dispatcher.SNAPSHOT, Map.of(), "r1/dispatch")).isPresent();
     }
+
+    @Test
+    void definitionQueryGivesTheCanonicalXmlOfANetTheSnapshotLists() {
+        TestRig rig = new TestRig(WORK).request(serial("a", 0));
+        String hash = rig.dispatcher.snapshotNow().nets().keySet().iterator().next();
+        Map<String, Object> reply = rig.bus.query("ide/x", Dispatcher.DEFINITION, Map.of("hash", hash), "r1/dispatch")
+                .orElseThrow();
+        assertThat(reply).containsEntry("hash", hash).containsEntry("name", "WORK");
+        assertThat(org.robograph.nets.xml.NetReader.read((String) reply.get("xml"), "reply").name()).isEqualTo("WORK");
+        assertThat(rig.bus.query("ide/x", Dispatcher.DEFINITION, Map.of("hash", "0000"), "r1/dispatch").orElseThrow())
+                .containsKey("error");
+    }
 }
