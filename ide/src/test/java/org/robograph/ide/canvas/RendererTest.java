@@ -107,4 +107,23 @@ class RendererTest {
         assertThat(drawMs).isLessThan(16);
         assertThat(hitUs).isLessThan(2000);
     }
+
+    @Test
+    void playedMarkingIsDrawnInsteadOfTheDocumentMarksAndTheFiredTransitionIsOutlined() {
+        NetDocument doc = new NetDocument("PLAY");
+        PlaceNode a = PlaceNode.at("a", 60, 60).withMarked(true);
+        new UndoStack(doc).execute(Edits.add("two", List.of(a, PlaceNode.at("b", 160, 60),
+                TransitionNode.at("t", 110, 120)), List.of()));
+        RenderOverlay overlay = new RenderOverlay();
+        overlay.showGrid = false;
+        overlay.playedMarkingActive = true;
+        overlay.playedMarking.add("b");
+        overlay.firedTransition = "t";
+        SvgSurface svg = new SvgSurface();
+
+        new NetRenderer().draw(doc, new Viewport(), 400, 300, overlay, svg);
+
+        assertThat(svg.document()).contains(Ink.PLAYED_MARK.hex()).contains(Ink.HIGHLIGHT.hex())
+                .doesNotContain(Ink.MARK.hex());
+    }
 }

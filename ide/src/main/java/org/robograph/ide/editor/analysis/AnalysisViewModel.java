@@ -156,7 +156,12 @@ public final class AnalysisViewModel {
         }
         canvas.setHighlighted(p.elements().stream().collect(Collectors.toSet()));
         if (p.hasWitness() && analysed != null) {
-            player.load(analysed, p.sequence());
+            try {
+                player.load(analysed, p.sequence());
+            } catch (IllegalArgumentException e) {
+                player.clear();
+                summary.set("Cannot replay this sequence: " + e.getMessage());
+            }
         } else {
             player.clear();
         }
