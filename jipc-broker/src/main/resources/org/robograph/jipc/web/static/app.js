@@ -118,6 +118,16 @@ async function syncDispatcher(name) {
   }
 }
 
+// A net's XML from its dispatcher: its hash from the snapshot, then Petri_Net_Definition.
+async function definitionOf(dispatcherName, net) {
+  const s = await conn.query('Petri_Net_Snapshot', {}, dispatcherName);
+  const entry = Object.entries(s.nets || {}).find(([, name]) => name === net);
+  if (!entry) throw new Error(`no XML for ${net}`);
+  const r = await conn.query('Petri_Net_Definition', {hash: entry[0]}, dispatcherName);
+  if (!r.xml) throw new Error(r.error || `no XML for ${net}`);
+  return r.xml;
+}
+
 function instance(d, id, net) {
   let i = d.instances.get(id);
   if (!i) {
@@ -132,7 +142,7 @@ function instance(d, id, net) {
     d.el.querySelector('.instances').appendChild(box);
     i = {id, net, state: 'running', marking: new Set(), fired: null, el: box, refs: null};
     d.instances.set(id, i);
-    loadNet(net).then(n => { i.refs = drawNet(n, box.querySelector('.drawing')); renderInstance(d, i); })
+    loadNet(net, () => definitionOf(d.name, net)).then(n => { i.refs = drawNet(n, box.querySelector('.drawing')); renderInstance(d, i); })
       .catch(e => { box.querySelector('.drawing').textContent = String(e.message || e); });
   }
   return i;

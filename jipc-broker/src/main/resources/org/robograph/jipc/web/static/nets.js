@@ -3,10 +3,11 @@ import {el} from './svg.js';
 
 const cache = new Map();
 
-export function loadNet(name) {
+// The gateway's --nets folder first; else `fallback()` (the dispatcher's Petri_Net_Definition query) gives the XML.
+export function loadNet(name, fallback) {
   if (!cache.has(name)) {
     cache.set(name, fetch(`nets/${encodeURIComponent(name)}.net.xml`, {credentials: 'same-origin'})
-      .then(r => r.ok ? r.text() : Promise.reject(new Error(`no XML for ${name}`)))
+      .then(r => r.ok ? r.text() : (fallback ? fallback() : Promise.reject(new Error(`no XML for ${name}`))))
       .then(parseNet)
       .catch(e => { cache.delete(name); throw e; }));
   }
@@ -21,7 +22,7 @@ function parseNet(text) {
   const places = all('place').map((e, i) => node(e, i, 'p'));
   const transitions = all('transition').map((e, i) => node(e, i, 't'));
   const arcs = all('arc').map(e => ({from: e.getAttribute('from'), to: e.getAttribute('to'),
-    inhibitor: e.getAttribute('inhibitor') === 'true'}));
+    inhibitor: e.getAttribute('kind') === 'inhibitor'}));
   return {places, transitions, arcs};
 }
 

@@ -89,7 +89,7 @@ class WebMonitorSystemTest {
                 + "  robot: {publish: [{type: \"*\"}], subscribe: [{type: \"*\"}], query: [{type: \"*\"}], define: [\"*\"]}\n"
                 + "  viewer:\n"
                 + "    subscribe: [{type: robot_pose}, {type: Petri_Net_Status}, {type: End_Petri_Net}, {type: intrusion_alarm}]\n"
-                + "    query: [{type: Petri_Net_Snapshot}]\n"
+                + "    query: [{type: Petri_Net_Snapshot}, {type: Petri_Net_Definition}]\n"
                 + "  operator:\n"
                 + "    publish: [{type: Run_Petri_Net}, {type: Cancel_Petri_Net}]\n"
                 + "    subscribe: [{type: Petri_Net_Accepted}, {type: Petri_Net_Rejected}]\n";
