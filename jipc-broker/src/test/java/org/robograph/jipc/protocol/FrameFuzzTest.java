@@ -16,6 +16,11 @@ class FrameFuzzTest {
 
     @FuzzTest(maxDuration = "30s")
     void decoderAndParserNeverFailOtherThanByProtocolErrors(byte[] input) {
+        checkOne(input);
+    }
+
+    /** The property every input must satisfy; shared with {@link FrameMutationTest}'s bounded CI run. */
+    static void checkOne(byte[] input) {
         EmbeddedChannel ch = new EmbeddedChannel(new FrameDecoder(4096, OpParser.CLIENT_FRAMES));
         ByteBuf in = Unpooled.buffer(Math.max(1, input.length)).writeBytes(input);
         try {
