@@ -81,6 +81,21 @@ class SnapshotUiTest {
     }
 
     @Test
+    void analysisPanelPlayingADeadlockIsNotBlank(FxRobot robot) throws Exception {
+        robot.interact(() -> editor.openNet(org.robograph.ide.editor.analysis.TypicalNets.stuck()));
+        robot.clickOn("#analyze");
+        robot.interact(() -> {
+            editor.analysis().select(editor.analysis().problems().stream()
+                    .filter(p -> p.kind() == org.robograph.ide.editor.analysis.AnalysisProblem.Kind.DEADLOCK)
+                    .findFirst().orElseThrow());
+            editor.analysis().player().forward();
+            view.editorView().canvasView().redraw();
+        });
+
+        assertThat(snapshot(robot, "editor-analysis")).isGreaterThan(100);
+    }
+
+    @Test
     void editorWithALibraryNetIsNotBlank(FxRobot robot) throws Exception {
         robot.interact(() -> editor.openNet(NetLibrary.builtIn().find("GO_POINT").orElseThrow()));
         robot.interact(() -> editor.canvas().fit(view.editorView().canvasView().getWidth(),

@@ -24,6 +24,7 @@ public final class AnalysisView extends VBox {
         analyze.setId("analysis-run");
         analyze.setOnAction(e -> vm.analyze());
         analyze.disableProperty().bind(vm.runningProperty());
+        analyze.setMinWidth(javafx.scene.layout.Region.USE_PREF_SIZE);
         Label summary = label("analysis-summary");
         summary.textProperty().bind(vm.summaryProperty());
         Label abstraction = label("analysis-abstraction");
@@ -53,12 +54,12 @@ public final class AnalysisView extends VBox {
         });
 
         FiringPlayerViewModel player = vm.player();
-        Button first = button("\u23EE", "player-first", player::first);
-        Button back = button("\u25C0", "player-back", player::back);
-        Button play = button("\u25B6", "player-play", player::play);
-        Button pause = button("\u23F8", "player-pause", player::pause);
-        Button forward = button("\u25B6|", "player-forward", player::forward);
-        Button last = button("\u23ED", "player-last", player::last);
+        Button first = button("|\u25C0", "First: the initial marking", "player-first", player::first);
+        Button back = button("\u25C0", "Back one firing", "player-back", player::back);
+        Button play = button("\u25B6 Play", "Play the sequence", "player-play", player::play);
+        Button pause = button("|| Pause", "Pause", "player-pause", player::pause);
+        Button forward = button("\u25B6", "Forward one firing", "player-forward", player::forward);
+        Button last = button("\u25B6|", "Last: the marking the sequence reaches", "player-last", player::last);
         for (Button b : new Button[] {first, back, play, forward, last}) {
             b.disableProperty().bind(player.loadedProperty().not());
         }
@@ -80,18 +81,20 @@ public final class AnalysisView extends VBox {
                 timer.stop();
             }
         });
-        getChildren().addAll(new HBox(8, analyze, summary), abstraction, list, controls, position);
+        getChildren().addAll(analyze, summary, abstraction, list, controls, position);
     }
 
     private static Label label(String id) {
         Label l = new Label();
         l.setId(id);
         l.setWrapText(true);
+        l.setMinHeight(javafx.scene.layout.Region.USE_PREF_SIZE);
         return l;
     }
 
-    private static Button button(String text, String id, Runnable action) {
+    private static Button button(String text, String tip, String id, Runnable action) {
         Button b = new Button(text);
+        b.setTooltip(new javafx.scene.control.Tooltip(tip));
         b.setId(id);
         b.setOnAction(e -> action.run());
         return b;

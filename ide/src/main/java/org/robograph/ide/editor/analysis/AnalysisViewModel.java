@@ -82,7 +82,8 @@ public final class AnalysisViewModel {
 
     /**
      * Analyses the current net within {@code bounds}; {@code then} receives the rows (on the UI executor)
-     * once they are listed. Nothing happens for a run superseded by a later one.
+     * once they are listed. A run superseded by a later one lists nothing but still hands its rows to
+     * {@code then}: they are true of the net it analysed.
      */
     public void analyze(Limits bounds, Consumer<List<AnalysisProblem>> then) {
         PetriNet snapshot;
@@ -112,6 +113,7 @@ public final class AnalysisViewModel {
     private void apply(int run, int changesAtStart, PetriNet snapshot, AnalysisReport r,
                        Consumer<List<AnalysisProblem>> then) {
         if (run != runs) {
+            then.accept(AnalysisProblems.of(r)); // still true of the net it analysed (e.g. the file saved)
             return;
         }
         running.set(false);
@@ -133,16 +135,17 @@ public final class AnalysisViewModel {
     }
 
     private void failed(int run, PetriNet snapshot, RuntimeException e, Consumer<List<AnalysisProblem>> then) {
+        List<AnalysisProblem> rows = List.of(new AnalysisProblem(AnalysisProblem.Kind.FAILED,
+                AnalysisProblem.Severity.WARNING, "Cannot analyse " + snapshot.name() + ": " + e.getMessage()
+                        + " (see the Problems panel)", List.of(), List.of(), java.util.Map.of()));
         if (run != runs) {
+            then.accept(rows);
             return;
         }
         running.set(false);
         selected.set(null);
         report = Optional.empty();
         analysed = snapshot;
-        List<AnalysisProblem> rows = List.of(new AnalysisProblem(AnalysisProblem.Kind.FAILED,
-                AnalysisProblem.Severity.WARNING, "Cannot analyse " + snapshot.name() + ": " + e.getMessage()
-                        + " (fix the problems listed below first)", List.of(), List.of(), java.util.Map.of()));
         problems.setAll(rows);
         summary.set("Analysis failed: " + e.getMessage());
         then.accept(rows);

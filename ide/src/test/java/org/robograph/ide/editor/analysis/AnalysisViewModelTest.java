@@ -177,4 +177,24 @@ class AnalysisViewModelTest {
 
         assertThat(vm.problems()).extracting(AnalysisProblem::kind).containsExactly(Kind.FAILED);
     }
+
+    @Test
+    void supersededRunListsNothingButStillReportsToItsCaller() {
+        List<Runnable> background = new ArrayList<>();
+        List<Runnable> ui = new ArrayList<>();
+        AnalysisViewModel vm = analysis(background::add, ui::add);
+        List<List<AnalysisProblem>> handed = new ArrayList<>();
+        vm.analyze(AnalysisViewModel.SAVE_LIMITS, handed::add);
+        net = NetLibrary.builtIn().find("GO_POINT").orElseThrow();
+        vm.analyze();
+
+        background.forEach(Runnable::run);
+        ui.get(0).run();
+
+        assertThat(handed).hasSize(1);
+        assertThat(handed.get(0)).extracting(AnalysisProblem::kind).contains(Kind.DEADLOCK);
+        assertThat(vm.problems()).isEmpty();
+        ui.get(1).run();
+        assertThat(vm.problems()).extracting(AnalysisProblem::kind).doesNotContain(Kind.DEADLOCK);
+    }
 }
