@@ -1,0 +1,255 @@
+package org.robograph.sim.demo;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Optional;
+import java.util.concurrent.TimeUnit;
+import java.util.function.DoubleSupplier;
+import org.robograph.jipc.client.JipcClient;
+
+/**
+ * What the demo shows: a JIPC client ({@code fleet/monitor}) following every dispatcher's
+ * {@code Petri_Net_Status}, each robot's {@code robot_pose} and {@code battery}, the {@code intrusion_alarm}s
+ * and {@code investigation_done}s. From them it keeps one status line per robot and the run's summary
+ * (points visited, alarms with the robot sent and the nearest idle one, response times, preemptions).
+ * Times are simulated seconds. Thread-safe: handlers and readers synchronise on this object.
+ */
+public final class FleetMonitor implements AutoCloseable {
+    private final JipcClient client;
+    private final SurveillanceScenario scenario;
+    private final DoubleSupplier now;
+    private final Map<String, RobotState> robots = new LinkedHashMap<>();
+    private final List<Map<String, Object>> alarms = new ArrayList<>();
+    private final List<Map<String, Object>> preemptions = new ArrayList<>();
+    private final List<String> errors = new ArrayList<>();
+
+    private static final class RobotState {
+        double x = Double.NaN;
+        double y = Double.NaN;
+        Double battery;
+        boolean charging;
+        final Map<String, String[]> instances = new LinkedHashMap<>(); // id -> {net, marking, state}
+        final List<String> visited = new ArrayList<>();
+        String task = "-";
+    }
+
+    private FleetMonitor(JipcClient client, SurveillanceScenario scenario, DoubleSupplier now) {
+        this.client = client;
+        this.scenario = scenario;
+        this.now = now;
+        scenario.robots().forEach(r -> robots.put(r, new RobotState()));
+    }
+
+    public static FleetMonitor start(String host, int port, Optional<String> token, SurveillanceScenario scenario,
+                                     DoubleSupplier now) throws Exception {
+        JipcClient c = JipcClient.builder().address(host, port).name("fleet/monitor").token(token.orElse(null)).build();
+        try {
+            c.connect().get(15, TimeUnit.SECONDS);
+            FleetMonitor m = new FleetMonitor(c, scenario, now);
+            c.subscribe("Petri_Net_Status", "*", msg -> m.status(msg.data()));
+            c.subscribe("robot_pose", "*", msg -> m.pose(root(msg.from()), msg.data()));
+            c.subscribe("battery", "*", msg -> m.battery(root(msg.from()), msg.data()));
+            c.subscribe("intrusion_alarm", "*", msg -> m.alarm(msg.data()));
+            c.subscribe("investigation_done", "*", msg -> m.investigated(root(msg.from()), msg.data()));
+            c.catalog().get(15, TimeUnit.SECONDS);
+            return m;
+        } catch (Exception | Error e) {
+            c.close();
+            throw e;
+        }
+    }
+
+    private static String root(String name) {
+        int s = name.indexOf('/');
+        return s < 0 ? name : name.substring(0, s);
+    }
+
+    private synchronized void pose(String robot, Map<String, Object> d) {
+        RobotState s = robots.get(robot);
+        if (s != null) {
+            s.x = num(d.get("x"));
+            s.y = num(d.get("y"));
+        }
+    }
+
+    private synchronized void battery(String robot, Map<String, Object> d) {
+        RobotState s = robots.get(robot);
+        if (s != null) {
+            s.battery = num(d.get("percent"));
+            s.charging = Boolean.TRUE.equals(d.get("charging"));
+        }
+    }
+
+    private synchronized void status(Map<String, Object> d) {
+        String robot = root(String.valueOf(d.get("dispatcher")));
+        RobotState s = robots.get(robot);
+        String kind = String.valueOf(d.get("kind"));
+        String id = String.valueOf(d.get("id"));
+        String net = String.valueOf(d.get("net"));
+        if ("ended".equals(kind) && "error".equals(d.get("status"))) {
+            errors.add(d.get("dispatcher") + ": " + id + " (" + net + ") ended with error: " + d.get("error"));
+        }
+        if (s == null) {
+            return;
+        }
+        String marking = d.get("marking") instanceof List<?> l ? String.join(",", l.stream().map(String::valueOf).toList()) : null;
+        String[] inst = s.instances.computeIfAbsent(id, k -> new String[] {net, "", "running"});
+        if (marking != null) {
+            inst[1] = marking;
+        }
+        double t = now.getAsDouble();
+        switch (kind) {
+            case "started", "resumed" -> inst[2] = "running";
+            case "suspended" -> inst[2] = "suspended";
+            case "queued" -> inst[2] = "queued";
+            case "ended", "dequeued" -> s.instances.remove(id);
+            default -> { }
+        }
+        if ("ended".equals(kind) && "PATROL_GO".equals(id) && "reached".equals(d.get("result"))) {
+            s.visited.add(scenario.nearestPoint(s.x, s.y));
+        }
+        if ("suspended".equals(kind) && "PATROL".equals(net)) {
+            Map<String, Object> p = new LinkedHashMap<>();
+            p.put("robot", robot);
+            p.put("task", id);
+            p.put("suspendedAt", round(t));
+            p.put("by", null);
+            p.put("resumedAt", null);
+            preemptions.add(p);
+        }
+        if ("started".equals(kind) && (id.startsWith("dock_") || id.startsWith("investigate_"))) {
+            for (Map<String, Object> p : preemptions) {
+                if (p.get("robot").equals(robot) && p.get("by") == null) {
+                    p.put("by", net);
+                }
+            }
+            if (id.startsWith("investigate_")) {
+                for (Map<String, Object> a : alarms) {
+                    if (a.get("assigned") == null) {
+                        a.put("assigned", robot);
+                        a.put("startedAt", round(t));
+                        break;
+                    }
+                }
+            }
+        }
+        if ("resumed".equals(kind) && "PATROL".equals(net)) {
+            for (Map<String, Object> p : preemptions) {
+                if (p.get("robot").equals(robot) && p.get("task").equals(id) && p.get("resumedAt") == null) {
+                    p.put("resumedAt", round(t));
+                }
+            }
+        }
+        if ("ended".equals(kind) && "INV_GO".equals(id)) {
+            for (Map<String, Object> a : alarms) {
+                if (robot.equals(a.get("assigned")) && a.get("arrivedAt") == null) {
+                    a.put("arrivedAt", round(t));
+                    a.put("arrival", d.get("result"));
+                }
+            }
+        }
+    }
+
+    private synchronized void alarm(Map<String, Object> d) {
+        double x = num(d.get("x"));
+        double y = num(d.get("y"));
+        Map<String, Object> a = new LinkedHashMap<>();
+        a.put("x", x);
+        a.put("y", y);
+        a.put("seenBy", d.get("robot"));
+        a.put("at", round(now.getAsDouble()));
+        Map<String, Object> distances = new LinkedHashMap<>();
+        String nearest = null;
+        double best = Double.MAX_VALUE;
+        for (Map.Entry<String, RobotState> e : robots.entrySet()) {
+            RobotState s = e.getValue();
+            if (Double.isNaN(s.x)) {
+                continue;
+            }
+            double dist = Math.hypot(s.x - x, s.y - y);
+            boolean idle = s.instances.values().stream().noneMatch(i -> "DOCK".equals(i[0]) || "INVESTIGATE".equals(i[0]));
+            distances.put(e.getKey(), Map.of("distance", round(dist), "idle", idle));
+            if (idle && dist < best) {
+                best = dist;
+                nearest = e.getKey();
+            }
+        }
+        a.put("robots", distances);
+        a.put("nearestIdle", nearest);
+        a.put("assigned", null);
+        alarms.add(a);
+    }
+
+    private synchronized void investigated(String robot, Map<String, Object> d) {
+        for (Map<String, Object> a : alarms) {
+            if (robot.equals(a.get("assigned")) && a.get("doneAt") == null) {
+                double t = now.getAsDouble();
+                a.put("doneAt", round(t));
+                a.put("responseSeconds", round(t - (Double) a.get("at")));
+                a.put("result", d.get("result"));
+                return;
+            }
+        }
+    }
+
+    /** One line per robot: task (running instances, outermost first, with their marking), place, position, battery. */
+    public synchronized List<String> statusLines() {
+        List<String> lines = new ArrayList<>();
+        for (Map.Entry<String, RobotState> e : robots.entrySet()) {
+            RobotState s = e.getValue();
+            List<String> running = new ArrayList<>();
+            List<String> suspended = new ArrayList<>();
+            for (String[] i : s.instances.values()) {
+                (i[2].equals("running") ? running : suspended).add(i[0] + "[" + i[1] + "]");
+            }
+            String task = running.isEmpty() ? "idle" : String.join(" > ", running);
+            if (!suspended.isEmpty()) {
+                task += "  (suspended: " + String.join(", ", suspended) + ")";
+            }
+            String place = Double.isNaN(s.x) ? "?" : scenario.nearestPoint(s.x, s.y);
+            lines.add(String.format(Locale.ROOT, "%-3s %-48s near %-14s (%5.1f, %5.1f)  battery %s%s", e.getKey(), task,
+                    place, s.x, s.y, s.battery == null ? "?" : String.format(Locale.ROOT, "%.0f%%", s.battery),
+                    s.charging ? " charging" : ""));
+        }
+        return lines;
+    }
+
+    /** The summary so far, as a JSON-ready map. */
+    public synchronized Map<String, Object> summary() {
+        Map<String, Object> out = new LinkedHashMap<>();
+        List<Map<String, Object>> rs = new ArrayList<>();
+        for (Map.Entry<String, RobotState> e : robots.entrySet()) {
+            RobotState s = e.getValue();
+            Map<String, Object> r = new LinkedHashMap<>();
+            r.put("robot", e.getKey());
+            r.put("route", scenario.routes().get(e.getKey()).stream().map(p -> p.name()).toList());
+            r.put("pointsVisited", s.visited.size());
+            r.put("visited", List.copyOf(s.visited));
+            r.put("x", Double.isNaN(s.x) ? null : round(s.x));
+            r.put("y", Double.isNaN(s.y) ? null : round(s.y));
+            r.put("battery", s.battery);
+            rs.add(r);
+        }
+        out.put("robots", rs);
+        out.put("alarms", alarms.stream().map(LinkedHashMap::new).toList());
+        out.put("preemptions", preemptions.stream().map(LinkedHashMap::new).toList());
+        out.put("errors", List.copyOf(errors));
+        return out;
+    }
+
+    private static double num(Object o) {
+        return ((Number) o).doubleValue();
+    }
+
+    private static double round(double v) {
+        return Double.isNaN(v) ? v : Math.round(v * 100) / 100.0;
+    }
+
+    @Override
+    public void close() {
+        client.close();
+    }
+}

@@ -1,0 +1,123 @@
+package org.robograph.sim.demo;
+
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import org.robograph.sim.kinematics.Pose;
+import org.robograph.sim.world.NamedPoint;
+import org.robograph.sim.world.ScriptedActor;
+import org.robograph.sim.world.Vec2;
+import org.robograph.sim.world.World;
+
+/**
+ * The surveillance scenario on a world with patrol points and a dock: the patrol points, sorted west to
+ * east, are split into one contiguous route per robot; each robot starts on its route's first point.
+ * The world's intruders are brought forward so that the first one enters {@link #INTRUDER_AT} seconds
+ * into the run (the office world has it at minute 2, too late for a short demo). The first robot has a
+ * "weak battery": its docking threshold is just under the simulated battery's starting charge
+ * (the simulated battery starts at 90 % and has no seam to start lower), so it docks within a minute.
+ */
+public record SurveillanceScenario(World world, List<String> robots, Map<String, Pose> starts,
+                                   Map<String, List<NamedPoint>> routes, NamedPoint dock,
+                                   Map<String, Double> dockBelow, Map<String, Double> chargeTo, double minChargeSeconds) {
+    public static final double INTRUDER_AT = 10;
+    public static final double WEAK_DOCK_BELOW = 89.6;
+    public static final double WEAK_CHARGE_TO = 91;
+    public static final double DOCK_BELOW = 20;
+    public static final double CHARGE_TO = 80;
+
+    public static SurveillanceScenario of(World world, int robotCount) {
+        List<NamedPoint> patrol = new ArrayList<>(world.points(NamedPoint.Kind.PATROL));
+        if (patrol.size() < robotCount) {
+            throw new IllegalArgumentException("world '" + world.name() + "' has " + patrol.size()
+                    + " patrol points, fewer than " + robotCount + " robots");
+        }
+        NamedPoint dock = world.points(NamedPoint.Kind.DOCK).stream().findFirst()
+                .orElseThrow(() -> new IllegalArgumentException("world '" + world.name() + "' has no dock"));
+        patrol.sort(Comparator.comparingDouble((NamedPoint p) -> p.position().x()).thenComparingDouble(p -> p.position().y()));
+        List<String> robots = new ArrayList<>();
+        Map<String, Pose> starts = new LinkedHashMap<>();
+        Map<String, List<NamedPoint>> routes = new LinkedHashMap<>();
+        Map<String, Double> dockBelow = new LinkedHashMap<>();
+        Map<String, Double> chargeTo = new LinkedHashMap<>();
+        for (int i = 0; i < robotCount; i++) {
+            String r = "r" + (i + 1);
+            int from = i * patrol.size() / robotCount;
+            int to = (i + 1) * patrol.size() / robotCount;
+            List<NamedPoint> route = new ArrayList<>(patrol.subList(from, to));
+            NamedPoint first = route.get(0);
+            starts.put(r, new Pose(first.position().x(), first.position().y(), first.heading()));
+            // the first goal is the next point, the start closes the loop
+            route.add(route.remove(0));
+            robots.add(r);
+            routes.put(r, List.copyOf(route));
+            dockBelow.put(r, i == 0 ? WEAK_DOCK_BELOW : DOCK_BELOW);
+            chargeTo.put(r, i == 0 ? WEAK_CHARGE_TO : CHARGE_TO);
+        }
+        return new SurveillanceScenario(withEarlyIntruders(world), List.copyOf(robots), starts, routes, dock, dockBelow,
+                chargeTo, 10);
+    }
+
+    /** The fleet net's arguments. */
+    public Map<String, Object> fleetArgs() {
+        Map<String, Object> r = new LinkedHashMap<>();
+        routes.forEach((robot, points) -> r.put(robot, points.stream()
+                .map(p -> (Object) Map.of("x", p.position().x(), "y", p.position().y())).toList()));
+        Map<String, Object> args = new LinkedHashMap<>();
+        args.put("routes", r);
+        args.put("dock_x", dock.position().x());
+        args.put("dock_y", dock.position().y());
+        args.put("dock_below", new LinkedHashMap<>(dockBelow));
+        args.put("charge_to", new LinkedHashMap<>(chargeTo));
+        args.put("min_charge_seconds", minChargeSeconds);
+        return args;
+    }
+
+    static World withEarlyIntruders(World w) {
+        double first = w.actors().stream().filter(a -> a.kind() == ScriptedActor.Kind.INTRUDER)
+                .flatMap(a -> a.path().stream().skip(a.path().size() > 1 ? 1 : 0).limit(1))
+                .mapToDouble(ScriptedActor.Waypoint::time).min().orElse(INTRUDER_AT);
+        double shift = Math.max(0, first - INTRUDER_AT);
+        List<ScriptedActor> actors = new ArrayList<>();
+        for (ScriptedActor a : w.actors()) {
+            if (a.kind() != ScriptedActor.Kind.INTRUDER || shift == 0) {
+                actors.add(a);
+                continue;
+            }
+            List<ScriptedActor.Waypoint> path = new ArrayList<>();
+            for (ScriptedActor.Waypoint p : a.path()) {
+                path.add(new ScriptedActor.Waypoint(Math.max(0, p.time() - shift), p.position()));
+            }
+            actors.add(new ScriptedActor(a.name(), a.kind(), a.radius(), a.loop(), dedupe(path)));
+        }
+        return new World(w.name(), w.width(), w.height(), w.walls(), w.doors(), w.points(), actors);
+    }
+
+    private static List<ScriptedActor.Waypoint> dedupe(List<ScriptedActor.Waypoint> path) {
+        List<ScriptedActor.Waypoint> out = new ArrayList<>();
+        for (ScriptedActor.Waypoint p : path) {
+            if (!out.isEmpty() && out.get(out.size() - 1).time() == p.time()) {
+                out.set(out.size() - 1, p);
+            } else {
+                out.add(p);
+            }
+        }
+        return out;
+    }
+
+    /** The patrol point nearest to (x, y) on any route, for reporting. */
+    public String nearestPoint(double x, double y) {
+        NamedPoint best = null;
+        double bd = Double.MAX_VALUE;
+        for (NamedPoint p : world.points()) {
+            double d = p.position().distanceTo(new Vec2(x, y));
+            if (d < bd) {
+                bd = d;
+                best = p;
+            }
+        }
+        return best == null ? "?" : best.name();
+    }
+}

@@ -1,0 +1,148 @@
+package org.robograph.sim.fleet;
+
+import java.util.Map;
+import java.util.Optional;
+import org.robograph.dispatch.LibraryNetSource;
+import org.robograph.dispatch.NetSource;
+import org.robograph.nets.library.NetLibrary;
+import org.robograph.nets.model.PetriNet;
+import org.robograph.nets.xml.NetReader;
+
+/**
+ * The robot-level nets the fleet sends: INVESTIGATE (go to an alarm, warn, report {@code investigation_done})
+ * and DOCK (go to the dock, charge). They belong in {@code nets/library}; they live here until the nets
+ * module's {@code NetLibraryTest} (which pins the built-in names) is updated to accept them.
+ */
+public final class FleetNets {
+    public static final String INVESTIGATE_XML = """
+<?xml version="1.0" encoding="UTF-8"?>
+<net xmlns="urn:robograph:net:1" name="INVESTIGATE">
+  <description>Go to an alarm at (x, y) with GO_POINT, say a warning there, report investigation_done{x, y, result}; return 'reached' or GO_POINT's failure.</description>
+  <parameters>
+    <param name="x" type="number"/>
+    <param name="y" type="number"/>
+    <param name="text" type="string" default="'Warning: this area is restricted. Security has been notified.'"/>
+  </parameters>
+  <variables>
+    <var name="return" type="string" initial="'none'"/>
+  </variables>
+  <places>
+    <place id="go" name="Go to alarm" marked="true" x="120" y="60">
+      <run net="GO_POINT" id="'INV_GO'">
+        <arg name="x">params.x</arg>
+        <arg name="y">params.y</arg>
+      </run>
+    </place>
+    <place id="warn" name="Warn" x="120" y="200">
+      <publish type="say_text">
+        <field name="text">params.text</field>
+      </publish>
+    </place>
+    <place id="end" name="END" final="true" x="120" y="340">
+      <publish type="investigation_done">
+        <field name="x">params.x</field>
+        <field name="y">params.y</field>
+        <field name="result">vars.return</field>
+      </publish>
+    </place>
+  </places>
+  <transitions>
+    <transition id="arrived" name="Arrived" x="120" y="130">
+      <on type="End_Petri_Net"/>
+      <guard>msg.id == 'INV_GO'</guard>
+      <set var="return">msg.status == 'ok' ? msg.result : msg.status</set>
+    </transition>
+    <transition id="said" name="Said" x="120" y="270">
+      <on type="say_done"/>
+    </transition>
+  </transitions>
+  <arcs>
+    <arc from="go" to="arrived"/>
+    <arc from="arrived" to="warn"/>
+    <arc from="warn" to="said"/>
+    <arc from="said" to="end"/>
+  </arcs>
+</net>
+""";
+
+    public static final String DOCK_XML = """
+<?xml version="1.0" encoding="UTF-8"?>
+<net xmlns="urn:robograph:net:1" name="DOCK">
+  <description>Drive to the dock at (x, y) with GO_POINT, charge until battery.percent reaches charge_to (and at least min_seconds), return 'charged'; 'not_reached' when the dock cannot be reached, 'not_charging' when no charge starts within 30 s at the dock.</description>
+  <parameters>
+    <param name="x" type="number"/>
+    <param name="y" type="number"/>
+    <param name="charge_to" type="number" default="80"/>
+    <param name="min_seconds" type="number" default="0"/>
+  </parameters>
+  <variables>
+    <var name="return" type="string" initial="'none'"/>
+  </variables>
+  <places>
+    <place id="go" name="Go to dock" marked="true" x="120" y="60">
+      <run net="GO_POINT" id="'DOCK_GO'">
+        <arg name="x">params.x</arg>
+        <arg name="y">params.y</arg>
+      </run>
+    </place>
+    <place id="charge" name="Charging" x="120" y="200">
+      <start-timer name="charge" seconds="3600"/>
+      <start-timer name="no_charge" seconds="30"/>
+    </place>
+    <place id="end" name="END" final="true" x="120" y="340"/>
+  </places>
+  <transitions>
+    <transition id="docked" name="Docked" x="80" y="130">
+      <on type="End_Petri_Net"/>
+      <guard>msg.id == 'DOCK_GO' &amp;&amp; msg.status == 'ok' &amp;&amp; msg.result == 'reached'</guard>
+    </transition>
+    <transition id="not_docked" name="Not docked" x="220" y="130">
+      <on type="End_Petri_Net"/>
+      <guard>msg.id == 'DOCK_GO' &amp;&amp; !(msg.status == 'ok' &amp;&amp; msg.result == 'reached')</guard>
+      <set var="return">'not_reached'</set>
+    </transition>
+    <transition id="charging" name="Charging" x="60" y="270">
+      <on type="battery"/>
+      <guard>msg.charging</guard>
+      <stop-timer name="no_charge"/>
+    </transition>
+    <transition id="charged" name="Charged" x="120" y="270">
+      <on type="battery"/>
+      <guard>msg.charging &amp;&amp; msg.percent >= params.charge_to &amp;&amp; timer.elapsed('charge') >= params.min_seconds</guard>
+      <set var="return">'charged'</set>
+    </transition>
+    <transition id="no_charge" name="No charge" x="220" y="270">
+      <on timer="no_charge"/>
+      <set var="return">'not_charging'</set>
+    </transition>
+  </transitions>
+  <arcs>
+    <arc from="go" to="docked"/>
+    <arc from="docked" to="charge"/>
+    <arc from="go" to="not_docked"/>
+    <arc from="not_docked" to="end"/>
+    <arc from="charge" to="charging" kind="read"/>
+    <arc from="charge" to="charged"/>
+    <arc from="charged" to="end"/>
+    <arc from="charge" to="no_charge"/>
+    <arc from="no_charge" to="end"/>
+  </arcs>
+</net>
+""";
+
+    private static final Map<String, PetriNet> NETS = Map.of(
+            "INVESTIGATE", NetReader.read(INVESTIGATE_XML, "FleetNets.INVESTIGATE"),
+            "DOCK", NetReader.read(DOCK_XML, "FleetNets.DOCK"));
+
+    private FleetNets() {
+    }
+
+    public static Optional<PetriNet> find(String name) {
+        return Optional.ofNullable(NETS.get(name));
+    }
+
+    /** INVESTIGATE and DOCK, then the built-in library (a newer built-in wins once the nets move there). */
+    public static NetSource withLibrary() {
+        return new LibraryNetSource(NetLibrary.builtIn()).orElse(FleetNets::find);
+    }
+}
