@@ -237,12 +237,17 @@ class WebMonitorSystemTest {
         web.close();
         broker.close();
         waiting().until(ExpectedConditions.textToBe(By.id("conn"), "reconnecting…"));
+        // a task that starts while the broker is down: the page can only learn of it by re-syncing
+        var dispatcher = system.agent().dispatcher();
+        dispatcher.execute(() -> dispatcher.request("ops/olga", java.util.Map.of("net", "GO_POINT", "id", "outage",
+                "args", java.util.Map.of("x", 6.0, "y", 6.0))));
         broker = BrokerServer.start(brokerConfig);
         web = WebGateway.start(broker, webConfig);
         awaitConnected();
         int before = updates();
         waiting().until(d -> updates() > before + 3);
         assertThat(driver.findElements(By.cssSelector("[data-dispatcher='r1/dispatch']"))).hasSize(1);
+        waiting().until(ExpectedConditions.presenceOfElementLocated(By.cssSelector("[data-instance='outage']")));
     }
 
     static int updates() {
