@@ -12,12 +12,15 @@ import org.robograph.jipc.client.JipcClient;
 
 /**
  * What the demo shows: a JIPC client ({@code fleet/monitor}) following every dispatcher's
- * {@code Petri_Net_Status}, each robot's {@code robot_pose} and {@code battery}, the {@code intrusion_alarm}s
+ * {@code Petri_Net_Status}, each robot's {@code ground_truth} (10 Hz, lighter than {@code robot_pose}) and {@code battery}, the {@code intrusion_alarm}s
  * and {@code investigation_done}s. From them it keeps one status line per robot and the run's summary
  * (points visited, alarms with the robot sent and the nearest idle one, response times, preemptions).
  * Times are simulated seconds. Thread-safe: handlers and readers synchronise on this object.
  */
 public final class FleetMonitor implements AutoCloseable {
+    /** A patrol GO_POINT that ends "reached" farther than this from every point of the robot's route is not counted. */
+    public static final double VISIT_RADIUS = 0.6;
+    private static final boolean TRACE = Boolean.getBoolean("robograph.demo.trace");
     private final JipcClient client;
     private final SurveillanceScenario scenario;
     private final DoubleSupplier now;
@@ -33,7 +36,7 @@ public final class FleetMonitor implements AutoCloseable {
         boolean charging;
         final Map<String, String[]> instances = new LinkedHashMap<>(); // id -> {net, marking, state}
         final List<String> visited = new ArrayList<>();
-        String task = "-";
+        int falseArrivals;
     }
 
     private FleetMonitor(JipcClient client, SurveillanceScenario scenario, DoubleSupplier now) {
@@ -50,7 +53,7 @@ public final class FleetMonitor implements AutoCloseable {
             c.connect().get(15, TimeUnit.SECONDS);
             FleetMonitor m = new FleetMonitor(c, scenario, now);
             c.subscribe("Petri_Net_Status", "*", msg -> m.status(msg.data()));
-            c.subscribe("robot_pose", "*", msg -> m.pose(root(msg.from()), msg.data()));
+            c.subscribe("ground_truth", "*/sim", msg -> m.pose(root(msg.from()), msg.data()));
             c.subscribe("battery", "*", msg -> m.battery(root(msg.from()), msg.data()));
             c.subscribe("intrusion_alarm", "*", msg -> m.alarm(msg.data()));
             c.subscribe("investigation_done", "*", msg -> m.investigated(root(msg.from()), msg.data()));
@@ -85,6 +88,10 @@ public final class FleetMonitor implements AutoCloseable {
 
     private synchronized void status(Map<String, Object> d) {
         String robot = root(String.valueOf(d.get("dispatcher")));
+        if (TRACE) {
+            System.err.printf(Locale.ROOT, "trace t=%.2f %s %s %s %s %s %s%n", now.getAsDouble(), d.get("dispatcher"), d.get("kind"),
+                    d.get("id"), d.get("transition"), d.get("marking"), d.get("vars"));
+        }
         RobotState s = robots.get(robot);
         String kind = String.valueOf(d.get("kind"));
         String id = String.valueOf(d.get("id"));
@@ -109,7 +116,12 @@ public final class FleetMonitor implements AutoCloseable {
             default -> { }
         }
         if ("ended".equals(kind) && "PATROL_GO".equals(id) && "reached".equals(d.get("result"))) {
-            s.visited.add(scenario.nearestPoint(s.x, s.y));
+            Optional<String> p = scenario.routePointNear(robot, s.x, s.y, VISIT_RADIUS);
+            if (p.isPresent()) {
+                s.visited.add(p.get());
+            } else {
+                s.falseArrivals++;
+            }
         }
         if ("suspended".equals(kind) && "PATROL".equals(net)) {
             Map<String, Object> p = new LinkedHashMap<>();
@@ -228,6 +240,7 @@ public final class FleetMonitor implements AutoCloseable {
             r.put("route", scenario.routes().get(e.getKey()).stream().map(p -> p.name()).toList());
             r.put("pointsVisited", s.visited.size());
             r.put("visited", List.copyOf(s.visited));
+            r.put("reachedAwayFromRoute", s.falseArrivals);
             r.put("x", Double.isNaN(s.x) ? null : round(s.x));
             r.put("y", Double.isNaN(s.y) ? null : round(s.y));
             r.put("battery", s.battery);

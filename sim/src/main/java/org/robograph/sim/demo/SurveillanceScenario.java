@@ -5,6 +5,7 @@ import java.util.Comparator;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Optional;
 import org.robograph.sim.kinematics.Pose;
 import org.robograph.sim.world.NamedPoint;
 import org.robograph.sim.world.ScriptedActor;
@@ -12,18 +13,20 @@ import org.robograph.sim.world.Vec2;
 import org.robograph.sim.world.World;
 
 /**
- * The surveillance scenario on a world with patrol points and a dock: the patrol points, sorted west to
- * east, are split into one contiguous route per robot; each robot starts on its route's first point.
- * The world's intruders are brought forward so that the first one enters {@link #INTRUDER_AT} seconds
- * into the run (the office world has it at minute 2, too late for a short demo). The first robot has a
- * "weak battery": its docking threshold is just under the simulated battery's starting charge
- * (the simulated battery starts at 90 % and has no seam to start lower), so it docks within a minute.
+ * The surveillance scenario on a world with patrol points and a dock: one contiguous route per robot.
+ * Each route is split west to east and visited south to north; a robot starts in the corridor (the y of
+ * the world's {@code corridor*} point) below its first point. The world's intruders are brought forward
+ * so that the first one starts moving {@link #INTRUDER_AT} seconds into the run (the office world has it
+ * at minute 2, too late for a short demo). The first robot has a "weak battery": its docking threshold
+ * ({@link #WEAK_DOCK_BELOW} %) is above the simulated battery's starting charge (90 %, and the simulator
+ * has no seam to start lower), so it is sent to DOCK as soon as its patrol starts, charges to
+ * {@link #WEAK_CHARGE_TO} % and resumes; the others dock below {@link #DOCK_BELOW} %.
  */
 public record SurveillanceScenario(World world, List<String> robots, Map<String, Pose> starts,
                                    Map<String, List<NamedPoint>> routes, NamedPoint dock,
                                    Map<String, Double> dockBelow, Map<String, Double> chargeTo, double minChargeSeconds) {
     public static final double INTRUDER_AT = 10;
-    public static final double WEAK_DOCK_BELOW = 89.6;
+    public static final double WEAK_DOCK_BELOW = 90.5;
     public static final double WEAK_CHARGE_TO = 91;
     public static final double DOCK_BELOW = 20;
     public static final double CHARGE_TO = 80;
@@ -36,6 +39,8 @@ public record SurveillanceScenario(World world, List<String> robots, Map<String,
         }
         NamedPoint dock = world.points(NamedPoint.Kind.DOCK).stream().findFirst()
                 .orElseThrow(() -> new IllegalArgumentException("world '" + world.name() + "' has no dock"));
+        Optional<Double> corridorY = world.points().stream().filter(p -> p.name().startsWith("corridor"))
+                .map(p -> p.position().y()).findFirst();
         patrol.sort(Comparator.comparingDouble((NamedPoint p) -> p.position().x()).thenComparingDouble(p -> p.position().y()));
         List<String> robots = new ArrayList<>();
         Map<String, Pose> starts = new LinkedHashMap<>();
@@ -47,10 +52,9 @@ public record SurveillanceScenario(World world, List<String> robots, Map<String,
             int from = i * patrol.size() / robotCount;
             int to = (i + 1) * patrol.size() / robotCount;
             List<NamedPoint> route = new ArrayList<>(patrol.subList(from, to));
+            route.sort(Comparator.comparingDouble((NamedPoint p) -> p.position().y()).thenComparingDouble(p -> p.position().x()));
             NamedPoint first = route.get(0);
-            starts.put(r, new Pose(first.position().x(), first.position().y(), first.heading()));
-            // the first goal is the next point, the start closes the loop
-            route.add(route.remove(0));
+            starts.put(r, new Pose(first.position().x(), corridorY.orElse(first.position().y()), 0));
             robots.add(r);
             routes.put(r, List.copyOf(route));
             dockBelow.put(r, i == 0 ? WEAK_DOCK_BELOW : DOCK_BELOW);
@@ -105,6 +109,13 @@ public record SurveillanceScenario(World world, List<String> robots, Map<String,
             }
         }
         return out;
+    }
+
+    /** The point of {@code robot}'s route within {@code radius} of (x, y), if any. */
+    public Optional<String> routePointNear(String robot, double x, double y, double radius) {
+        return routes.getOrDefault(robot, List.of()).stream()
+                .filter(p -> p.position().distanceTo(new Vec2(x, y)) <= radius)
+                .map(NamedPoint::name).findFirst();
     }
 
     /** The patrol point nearest to (x, y) on any route, for reporting. */

@@ -10,7 +10,9 @@ import org.robograph.nets.xml.NetReader;
 
 /**
  * The robot-level nets the fleet sends: INVESTIGATE (go to an alarm, warn, report {@code investigation_done})
- * and DOCK (go to the dock, charge). They belong in {@code nets/library}; they live here until the nets
+ * and DOCK (go to the dock, charge), both driving with GO_POINT_GOAL (GO_POINT whose {@code path} transition
+ * checks that the plan answers its own goal: a task that preempts another would otherwise take the plan
+ * of the preempted task's last {@code set_goal} for its own). They belong in {@code nets/library}; they live here until the nets
  * module's {@code NetLibraryTest} (which pins the built-in names) is updated to accept them.
  */
 public final class FleetNets {
@@ -28,7 +30,7 @@ public final class FleetNets {
   </variables>
   <places>
     <place id="go" name="Go to alarm" marked="true" x="120" y="60">
-      <run net="GO_POINT" id="'INV_GO'">
+      <run net="GO_POINT_GOAL" id="'INV_GO'">
         <arg name="x">params.x</arg>
         <arg name="y">params.y</arg>
       </run>
@@ -68,7 +70,7 @@ public final class FleetNets {
     public static final String DOCK_XML = """
 <?xml version="1.0" encoding="UTF-8"?>
 <net xmlns="urn:robograph:net:1" name="DOCK">
-  <description>Drive to the dock at (x, y) with GO_POINT, charge until battery.percent reaches charge_to (and at least min_seconds), return 'charged'; 'not_reached' when the dock cannot be reached, 'not_charging' when no charge starts within 30 s at the dock.</description>
+  <description>Drive to the dock at (x, y) with GO_POINT, charge until battery.percent reaches charge_to (and at least min_seconds), return 'charged'; 'not_reached' when the dock cannot be reached, 'not_charging' when, after three tries, no charge starts within 30 s at the dock (each try drives to the dock again).</description>
   <parameters>
     <param name="x" type="number"/>
     <param name="y" type="number"/>
@@ -77,10 +79,11 @@ public final class FleetNets {
   </parameters>
   <variables>
     <var name="return" type="string" initial="'none'"/>
+    <var name="tries" type="integer" initial="1"/>
   </variables>
   <places>
     <place id="go" name="Go to dock" marked="true" x="120" y="60">
-      <run net="GO_POINT" id="'DOCK_GO'">
+      <run net="GO_POINT_GOAL" id="'DOCK_GO'">
         <arg name="x">params.x</arg>
         <arg name="y">params.y</arg>
       </run>
@@ -113,7 +116,14 @@ public final class FleetNets {
     </transition>
     <transition id="no_charge" name="No charge" x="220" y="270">
       <on timer="no_charge"/>
+      <guard>vars.tries >= 3</guard>
       <set var="return">'not_charging'</set>
+    </transition>
+    <transition id="retry" name="Retry" x="220" y="130">
+      <on timer="no_charge"/>
+      <guard>vars.tries &lt; 3</guard>
+      <set var="tries">vars.tries + 1</set>
+      <log>'DOCK: not charging at the dock, try ' + vars.tries</log>
     </transition>
   </transitions>
   <arcs>
@@ -126,11 +136,80 @@ public final class FleetNets {
     <arc from="charged" to="end"/>
     <arc from="charge" to="no_charge"/>
     <arc from="no_charge" to="end"/>
+    <arc from="charge" to="retry"/>
+    <arc from="retry" to="go"/>
+  </arcs>
+</net>
+""";
+
+    public static final String GO_POINT_GOAL_XML = """
+<?xml version="1.0" encoding="UTF-8"?>
+<net xmlns="urn:robograph:net:1" name="GO_POINT_GOAL">
+  <description>GO_POINT that takes only the navigator_plan answering its own set_goal (msg.goal = (x, y)), so that a plan still on its way for a task this one preempted is not taken for its own; return 'reached', 'not_reached' or 'timeout'.</description>
+  <parameters>
+    <param name="x" type="number"/>
+    <param name="y" type="number"/>
+    <param name="timeout" type="number" default="120"/>
+  </parameters>
+  <variables>
+    <var name="return" type="string" initial="'none'"/>
+  </variables>
+  <places>
+    <place id="set_goal" name="Set Goal" marked="true" x="80" y="60">
+      <publish type="set_goal">
+        <field name="x">params.x</field>
+        <field name="y">params.y</field>
+      </publish>
+    </place>
+    <place id="go" name="Go" x="80" y="160">
+      <publish type="follow_path"/>
+    </place>
+    <place id="end" name="END" final="true" x="80" y="280"/>
+  </places>
+  <transitions>
+    <transition id="path" name="Path" x="80" y="110">
+      <on type="navigator_plan"/>
+      <guard>msg.ok &amp;&amp; has(msg, 'goal') &amp;&amp; distance(msg.goal.x, msg.goal.y, params.x, params.y) &lt; 0.001</guard>
+      <start-timer name="go" seconds="params.timeout"/>
+    </transition>
+    <transition id="no_path" name="No Path" x="160" y="110">
+      <on type="navigator_plan"/>
+      <guard>!msg.ok &amp;&amp; has(msg, 'goal') &amp;&amp; distance(msg.goal.x, msg.goal.y, params.x, params.y) &lt; 0.001</guard>
+      <set var="return">'not_reached'</set>
+    </transition>
+    <transition id="stop" name="STOP" x="20" y="220">
+      <on type="autonomous_stopped"/>
+      <guard>msg.reached</guard>
+      <set var="return">'reached'</set>
+    </transition>
+    <transition id="no_goal" name="No Goal" x="80" y="220">
+      <on type="autonomous_stopped"/>
+      <guard>!msg.reached</guard>
+      <set var="return">'not_reached'</set>
+    </transition>
+    <transition id="time_out" name="Time out" x="140" y="220">
+      <on timer="go"/>
+      <set var="return">'timeout'</set>
+      <publish type="stop_robot"/>
+    </transition>
+  </transitions>
+  <arcs>
+    <arc from="set_goal" to="path"/>
+    <arc from="path" to="go"/>
+    <arc from="set_goal" to="no_path"/>
+    <arc from="no_path" to="end"/>
+    <arc from="go" to="stop"/>
+    <arc from="go" to="no_goal"/>
+    <arc from="go" to="time_out"/>
+    <arc from="stop" to="end"/>
+    <arc from="no_goal" to="end"/>
+    <arc from="time_out" to="end"/>
   </arcs>
 </net>
 """;
 
     private static final Map<String, PetriNet> NETS = Map.of(
+            "GO_POINT_GOAL", NetReader.read(GO_POINT_GOAL_XML, "FleetNets.GO_POINT_GOAL"),
             "INVESTIGATE", NetReader.read(INVESTIGATE_XML, "FleetNets.INVESTIGATE"),
             "DOCK", NetReader.read(DOCK_XML, "FleetNets.DOCK"));
 

@@ -13,13 +13,16 @@ import org.robograph.nets.xml.NetReader;
  * An {@code intrusion_alarm{x,y}} sends the <em>nearest idle</em> robot a serial INVESTIGATE of priority 5
  * (which suspends its patrol); its {@code investigation_done} makes it idle again (the patrol resumes by
  * itself, the dispatcher's suspend/resume). A {@code battery} below {@code params.dock_below.rN} while idle
- * sends a serial DOCK of priority 10. "Nearest" compares {@code distance(...)} of each idle robot's latest
+ * sends a serial DOCK of priority 10. One alarm goes to one robot: every {@code alarm_rN} takes the mark of
+ * {@code ready} (so once one has fired the others are disabled for that message) and the immediate
+ * {@code rearm} puts it back in the same step. An alarm while no robot is idle is not queued (dropped). "Nearest" compares {@code distance(...)} of each idle robot's latest
  * {@code robot_pose} ({@code last('robot_pose', 'rN/*')}); ties go to the robot listed first.
  */
 public final class SurveillanceNet {
     public static final String NAME = "SURVEILLANCE";
     public static final int INVESTIGATE_PRIORITY = 5;
     public static final int DOCK_PRIORITY = 10;
+    static final String POSE = "robot_pose";
 
     private SurveillanceNet() {
     }
@@ -61,6 +64,8 @@ public final class SurveillanceNet {
             b.append("      </run>\n");
         }
         b.append("    </place>\n");
+        b.append("    <place id=\"ready\" name=\"Ready for alarms\" x=\"60\" y=\"160\"/>\n");
+        b.append("    <place id=\"assigned\" name=\"Alarm assigned\" x=\"60\" y=\"300\"/>\n");
         for (int i = 0; i < robots.size(); i++) {
             String r = robots.get(i);
             int x = 120 + 240 * i;
@@ -74,6 +79,7 @@ public final class SurveillanceNet {
         b.append("  </places>\n");
         b.append("  <transitions>\n");
         b.append("    <transition id=\"begin\" name=\"Begin\" x=\"60\" y=\"100\"/>\n");
+        b.append("    <transition id=\"rearm\" name=\"Re-arm\" x=\"20\" y=\"230\"/>\n");
         for (int i = 0; i < robots.size(); i++) {
             String r = robots.get(i);
             int x = 120 + 240 * i;
@@ -119,10 +125,15 @@ public final class SurveillanceNet {
         b.append("  </transitions>\n");
         b.append("  <arcs>\n");
         b.append("    <arc from=\"start\" to=\"begin\"/>\n");
+        b.append("    <arc from=\"begin\" to=\"ready\"/>\n");
+        b.append("    <arc from=\"assigned\" to=\"rearm\"/>\n");
+        b.append("    <arc from=\"rearm\" to=\"ready\"/>\n");
         for (String r : robots) {
             b.append("    <arc from=\"begin\" to=\"idle_").append(r).append("\"/>\n");
             b.append("    <arc from=\"idle_").append(r).append("\" to=\"alarm_").append(r).append("\"/>\n");
             b.append("    <arc from=\"alarm_").append(r).append("\" to=\"investigating_").append(r).append("\"/>\n");
+            b.append("    <arc from=\"ready\" to=\"alarm_").append(r).append("\"/>\n");
+            b.append("    <arc from=\"alarm_").append(r).append("\" to=\"assigned\"/>\n");
             b.append("    <arc from=\"investigating_").append(r).append("\" to=\"done_").append(r).append("\"/>\n");
             b.append("    <arc from=\"done_").append(r).append("\" to=\"idle_").append(r).append("\"/>\n");
             b.append("    <arc from=\"idle_").append(r).append("\" to=\"low_").append(r).append("\"/>\n");
@@ -149,11 +160,11 @@ public final class SurveillanceNet {
     }
 
     private static String eligible(String r) {
-        return "vars.state_" + r + " == 'idle' && last('robot_pose', '" + r + "/*') != null";
+        return "vars.state_" + r + " == 'idle' && last('" + POSE + "', '" + r + "/*') != null";
     }
 
     private static String distance(String r) {
-        String pose = "last('robot_pose', '" + r + "/*')";
+        String pose = "last('" + POSE + "', '" + r + "/*')";
         return "distance(" + pose + ".x, " + pose + ".y, msg.x, msg.y)";
     }
 
