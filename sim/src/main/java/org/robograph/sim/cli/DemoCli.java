@@ -9,6 +9,7 @@ import java.util.Optional;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicInteger;
 import org.robograph.sim.demo.Demo;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -23,8 +24,8 @@ import picocli.CommandLine.Option;
 @Command(name = "demo", mixinStandardHelpOptions = true,
         description = "Run the fleet demo: broker, simulated robots with their agents, fleet dispatcher, web monitor.")
 public final class DemoCli implements Callable<Integer> {
-    @Option(names = "--robots", defaultValue = "3", description = "number of robots (default ${DEFAULT-VALUE})")
-    int robots;
+    @Option(names = "--robots", description = "number of robots (default 3; 1 for the tour)")
+    Integer robots;
 
     @Option(names = "--scenario", defaultValue = "surveillance", description = "surveillance | tour (default ${DEFAULT-VALUE})")
     String scenario;
@@ -65,20 +66,26 @@ public final class DemoCli implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
-        if (robots < 1 || speed <= 0 || (duration != null && duration <= 0) || statusEvery <= 0) {
+        int n = robots != null ? robots : scenario.equals("tour") ? 1 : 3;
+        if (n < 1 || speed <= 0 || (duration != null && duration <= 0) || statusEvery <= 0) {
             throw new CommandLine.ParameterException(new CommandLine(this),
                     "--robots must be at least 1, --speed, --duration and --status-every positive");
         }
-        if (!scenario.equals("surveillance")) {
-            out.println("scenario '" + scenario + "' is not available yet; available: surveillance");
-            return 2;
+        if (!scenario.equals("surveillance") && !scenario.equals("tour")) {
+            throw new CommandLine.ParameterException(new CommandLine(this), "--scenario: surveillance or tour, not '" + scenario + "'");
         }
         CountDownLatch stopSignal = stop != null ? stop : new CountDownLatch(1);
         CountDownLatch finished = new CountDownLatch(1);
+        AtomicInteger exit = new AtomicInteger(1);
+        // Ctrl-C (SIGINT) or SIGTERM: stop the run, let it print its summary, and exit with the run's code
+        // instead of the signal's (halt, because the JVM would otherwise exit with 128 + signal)
         Thread hook = new Thread(() -> {
             stopSignal.countDown();
             try {
-                finished.await(15, TimeUnit.SECONDS);
+                if (finished.await(15, TimeUnit.SECONDS)) {
+                    out.flush();
+                    Runtime.getRuntime().halt(exit.get());
+                }
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
             }
@@ -87,13 +94,14 @@ public final class DemoCli implements Callable<Integer> {
             Runtime.getRuntime().addShutdownHook(hook);
         }
         try {
-            Map<String, Object> s = new Demo(new Demo.Options(robots, scenario, speed, Optional.ofNullable(duration), headless,
+            Map<String, Object> s = new Demo(new Demo.Options(n, scenario, speed, Optional.ofNullable(duration), headless,
                     port, httpPort, statusEvery), out).run(stopSignal);
             if (summary != null) {
                 new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT).writeValue(summary.toFile(), s);
                 out.println("summary written to " + summary);
             }
-            return Boolean.TRUE.equals(s.get("clean")) ? 0 : 1;
+            exit.set(Boolean.TRUE.equals(s.get("clean")) ? 0 : 1);
+            return exit.get();
         } finally {
             finished.countDown();
             if (stop == null) {

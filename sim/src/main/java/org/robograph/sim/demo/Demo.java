@@ -31,13 +31,11 @@ import org.robograph.nets.xml.NetWriter;
 import org.robograph.sim.fleet.FleetDispatcher;
 import org.robograph.sim.fleet.FleetNets;
 import org.robograph.sim.fleet.IntrusionDetector;
-import org.robograph.sim.fleet.SurveillanceNet;
 import org.robograph.sim.kinematics.Pose;
 import org.robograph.sim.run.Simulation;
 import org.robograph.sim.run.SimulatorSupportProvider;
 import org.robograph.sim.run.WorldMaps;
 import org.robograph.sim.world.SimClock;
-import org.robograph.sim.world.World;
 
 /**
  * One run of the demo: the broker on loopback with a generated ACL, the web gateway, one simulation with N
@@ -62,15 +60,15 @@ public final class Demo {
 
     /** Runs until the duration is over or {@code stop} reaches zero; the summary has {@code clean} = true when nothing failed. */
     public Map<String, Object> run(CountDownLatch stop) throws Exception {
-        if (!"surveillance".equals(options.scenario())) {
-            throw new IllegalArgumentException("scenario '" + options.scenario() + "' is not available yet (only surveillance)");
-        }
         long wallStart = System.nanoTime();
-        World world = SimulatorSupportProvider.world("office");
-        SurveillanceScenario scenario = SurveillanceScenario.of(world, options.robots());
+        Scenario scenario = switch (options.scenario()) {
+            case "surveillance" -> SurveillanceScenario.of(SimulatorSupportProvider.world("office"), options.robots());
+            case "tour" -> TourScenario.of(SimulatorSupportProvider.world("exhibition"), options.robots());
+            default -> throw new IllegalArgumentException("unknown scenario '" + options.scenario() + "' (surveillance | tour)");
+        };
         DemoAcl acl = DemoAcl.generate(scenario.robots());
         Path dir = Files.createTempDirectory("robograph-demo");
-        PetriNet fleetNet = SurveillanceNet.forRobots(scenario.robots());
+        PetriNet fleetNet = scenario.fleetNet();
         Path netsDir = writeNets(dir, fleetNet);
         NetSource nets = NetSource.of(fleetNet).orElse(FleetNets.withLibrary());
         List<AutoCloseable> open = new ArrayList<>();
@@ -82,7 +80,7 @@ public final class Demo {
             String host = "127.0.0.1";
             int port = broker.port();
             out.println("broker     jipc://" + host + ":" + port + "  (ACL generated; robots " + String.join(", ", scenario.robots()) + ")");
-            Optional<WebGateway> web = startWeb(broker, dir, netsDir);
+            Optional<WebGateway> web = startWeb(broker, dir, netsDir, scenario.world().name());
             web.ifPresent(open::add);
             out.println("operator   name ops/<anything>  token " + acl.operatorToken());
             out.println("viewer     name web/<anything>  token " + acl.viewerToken());
@@ -113,12 +111,12 @@ public final class Demo {
             open.add(0, IntrusionDetector.start(host, port, fleetToken, "fleet/detector"));
             FleetDispatcher fleet = FleetDispatcher.start(host, port, fleetToken, sim.robotTime(), nets);
             open.add(0, fleet);
-            out.println("fleet      " + FleetDispatcher.NAME + " (scope *) runs " + SurveillanceNet.NAME + " for "
+            out.println("fleet      " + FleetDispatcher.NAME + " (scope *) runs " + fleetNet.name() + " for "
                     + scenario.robots().size() + " robots; speed " + options.speed() + "x"
                     + options.duration().map(d -> ", " + d + " simulated seconds").orElse(", until Ctrl-C"));
             wall.start();
             sim.start();
-            fleet.run("demo", SurveillanceNet.NAME, "surveillance", scenario.fleetArgs());
+            fleet.run("demo", fleetNet.name(), scenario.name(), scenario.fleetArgs());
             long simStartWall = System.nanoTime();
             long nextStatus = System.nanoTime();
             while (true) {
@@ -126,6 +124,10 @@ public final class Demo {
                     throw new IllegalStateException("the simulation stopped", sim.failure().get());
                 }
                 if (options.duration().isPresent() && sim.time() >= options.duration().get()) {
+                    break;
+                }
+                if (scenario.endsWithFleetTask() && monitor.fleetTaskEnded()) {
+                    out.println("the fleet task " + fleetNet.name() + " has ended");
                     break;
                 }
                 if (System.nanoTime() >= nextStatus) {
@@ -142,6 +144,7 @@ public final class Demo {
             summary = new LinkedHashMap<>();
             summary.put("scenario", options.scenario());
             summary.put("world", scenario.world().name());
+            summary.put("fleetTaskEnded", monitor.fleetTaskEnded());
             summary.put("simulatedSeconds", Math.round(sim.time() * 100) / 100.0);
             summary.put("wallSeconds", Math.round(wallSeconds * 100) / 100.0);
             summary.put("speedRequested", options.speed());
@@ -162,9 +165,10 @@ public final class Demo {
         return summary;
     }
 
-    private Optional<WebGateway> startWeb(BrokerServer broker, Path dir, Path netsDir) throws IOException, InterruptedException {
-        Path world = dir.resolve("office.yaml");
-        try (InputStream in = Demo.class.getClassLoader().getResourceAsStream("worlds/office.yaml")) {
+    private Optional<WebGateway> startWeb(BrokerServer broker, Path dir, Path netsDir, String worldName)
+            throws IOException, InterruptedException {
+        Path world = dir.resolve(worldName + ".yaml");
+        try (InputStream in = Demo.class.getClassLoader().getResourceAsStream("worlds/" + worldName + ".yaml")) {
             if (in != null) {
                 Files.copy(in, world, StandardCopyOption.REPLACE_EXISTING);
             }

@@ -22,12 +22,13 @@ public final class FleetMonitor implements AutoCloseable {
     public static final double VISIT_RADIUS = 0.6;
     private static final boolean TRACE = Boolean.getBoolean("robograph.demo.trace");
     private final JipcClient client;
-    private final SurveillanceScenario scenario;
+    private final Scenario scenario;
     private final DoubleSupplier now;
     private final Map<String, RobotState> robots = new LinkedHashMap<>();
     private final List<Map<String, Object>> alarms = new ArrayList<>();
     private final List<Map<String, Object>> preemptions = new ArrayList<>();
     private final List<String> errors = new ArrayList<>();
+    private volatile boolean fleetEnded;
 
     private static final class RobotState {
         double x = Double.NaN;
@@ -39,14 +40,14 @@ public final class FleetMonitor implements AutoCloseable {
         int falseArrivals;
     }
 
-    private FleetMonitor(JipcClient client, SurveillanceScenario scenario, DoubleSupplier now) {
+    private FleetMonitor(JipcClient client, Scenario scenario, DoubleSupplier now) {
         this.client = client;
         this.scenario = scenario;
         this.now = now;
         scenario.robots().forEach(r -> robots.put(r, new RobotState()));
     }
 
-    public static FleetMonitor start(String host, int port, Optional<String> token, SurveillanceScenario scenario,
+    public static FleetMonitor start(String host, int port, Optional<String> token, Scenario scenario,
                                      DoubleSupplier now) throws Exception {
         JipcClient c = JipcClient.builder().address(host, port).name("fleet/monitor").token(token.orElse(null)).build();
         try {
@@ -100,6 +101,9 @@ public final class FleetMonitor implements AutoCloseable {
             errors.add(d.get("dispatcher") + ": " + id + " (" + net + ") ended with error: " + d.get("error"));
         }
         if (s == null) {
+            if ("fleet/dispatch".equals(d.get("dispatcher")) && "ended".equals(kind)) {
+                fleetEnded = true;
+            }
             return;
         }
         String marking = d.get("marking") instanceof List<?> l ? String.join(",", l.stream().map(String::valueOf).toList()) : null;
@@ -115,7 +119,8 @@ public final class FleetMonitor implements AutoCloseable {
             case "ended", "dequeued" -> s.instances.remove(id);
             default -> { }
         }
-        if ("ended".equals(kind) && "PATROL_GO".equals(id) && "reached".equals(d.get("result"))) {
+        if ("ended".equals(kind) && ("PATROL_GO".equals(id) && "reached".equals(d.get("result"))
+                || "TOUR_SHOW".equals(id) && "ok".equals(d.get("result")))) {
             Optional<String> p = scenario.routePointNear(robot, s.x, s.y, VISIT_RADIUS);
             if (p.isPresent()) {
                 s.visited.add(p.get());
@@ -205,6 +210,11 @@ public final class FleetMonitor implements AutoCloseable {
                 return;
             }
         }
+    }
+
+    /** Whether a task of {@code fleet/dispatch} has ended. */
+    public boolean fleetTaskEnded() {
+        return fleetEnded;
     }
 
     /** One line per robot: task (running instances, outermost first, with their marking), place, position, battery. */

@@ -6,10 +6,11 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
+import org.robograph.nets.model.PetriNet;
+import org.robograph.sim.fleet.SurveillanceNet;
 import org.robograph.sim.kinematics.Pose;
 import org.robograph.sim.world.NamedPoint;
 import org.robograph.sim.world.ScriptedActor;
-import org.robograph.sim.world.Vec2;
 import org.robograph.sim.world.World;
 
 /**
@@ -24,7 +25,8 @@ import org.robograph.sim.world.World;
  */
 public record SurveillanceScenario(World world, List<String> robots, Map<String, Pose> starts,
                                    Map<String, List<NamedPoint>> routes, NamedPoint dock,
-                                   Map<String, Double> dockBelow, Map<String, Double> chargeTo, double minChargeSeconds) {
+                                   Map<String, Double> dockBelow, Map<String, Double> chargeTo, double minChargeSeconds)
+        implements Scenario {
     public static final double INTRUDER_AT = 10;
     public static final double WEAK_DOCK_BELOW = 90.5;
     public static final double WEAK_CHARGE_TO = 91;
@@ -64,7 +66,7 @@ public record SurveillanceScenario(World world, List<String> robots, Map<String,
                 chargeTo, 10);
     }
 
-    /** The fleet net's arguments. */
+    @Override
     public Map<String, Object> fleetArgs() {
         Map<String, Object> r = new LinkedHashMap<>();
         routes.forEach((robot, points) -> r.put(robot, points.stream()
@@ -111,24 +113,18 @@ public record SurveillanceScenario(World world, List<String> robots, Map<String,
         return out;
     }
 
-    /** The point of {@code robot}'s route within {@code radius} of (x, y), if any. */
-    public Optional<String> routePointNear(String robot, double x, double y, double radius) {
-        return routes.getOrDefault(robot, List.of()).stream()
-                .filter(p -> p.position().distanceTo(new Vec2(x, y)) <= radius)
-                .map(NamedPoint::name).findFirst();
+    @Override
+    public String name() {
+        return "surveillance";
     }
 
-    /** The patrol point nearest to (x, y) on any route, for reporting. */
-    public String nearestPoint(double x, double y) {
-        NamedPoint best = null;
-        double bd = Double.MAX_VALUE;
-        for (NamedPoint p : world.points()) {
-            double d = p.position().distanceTo(new Vec2(x, y));
-            if (d < bd) {
-                bd = d;
-                best = p;
-            }
-        }
-        return best == null ? "?" : best.name();
+    @Override
+    public PetriNet fleetNet() {
+        return SurveillanceNet.forRobots(robots);
+    }
+
+    @Override
+    public boolean endsWithFleetTask() {
+        return false;
     }
 }

@@ -12,7 +12,8 @@ import org.robograph.nets.xml.NetReader;
  * The robot-level nets the fleet sends: INVESTIGATE (go to an alarm, warn, report {@code investigation_done})
  * and DOCK (go to the dock, charge), both driving with GO_POINT_GOAL (GO_POINT whose {@code path} transition
  * checks that the plan answers its own goal: a task that preempts another would otherwise take the plan
- * of the preempted task's last {@code set_goal} for its own). They belong in {@code nets/library}; they live here until the nets
+ * of the preempted task's last {@code set_goal} for its own); TOUR (SHOW_POINT for each stand of a list, the
+ * guide robot) and the fleet-level GUIDED_TOUR that sends it to a robot. They belong in {@code nets/library}; they live here until the nets
  * module's {@code NetLibraryTest} (which pins the built-in names) is updated to accept them.
  */
 public final class FleetNets {
@@ -208,7 +209,100 @@ public final class FleetNets {
 </net>
 """;
 
+    public static final String TOUR_XML = """
+<?xml version="1.0" encoding="UTF-8"?>
+<net xmlns="urn:robograph:net:1" name="TOUR">
+  <description>Guide a visit: SHOW_POINT (go, say the text, face people) for each stand of params.stands ({x, y, text}), in order; return the number of stands shown ('ok').</description>
+  <parameters>
+    <param name="stands" type="list"/>
+  </parameters>
+  <variables>
+    <var name="i" type="integer" initial="0"/>
+    <var name="shown" type="integer" initial="0"/>
+    <var name="return" type="integer" initial="0"/>
+  </variables>
+  <places>
+    <place id="start" name="Start" marked="true" x="120" y="40"/>
+    <place id="show" name="Show stand" x="120" y="160">
+      <run net="SHOW_POINT" id="'TOUR_SHOW'">
+        <arg name="x">params.stands[vars.i].x</arg>
+        <arg name="y">params.stands[vars.i].y</arg>
+        <arg name="text">params.stands[vars.i].text</arg>
+      </run>
+    </place>
+    <place id="end" name="END" final="true" x="120" y="300"/>
+  </places>
+  <transitions>
+    <transition id="begin" name="Begin" x="80" y="100">
+      <guard>count(params.stands) > 0</guard>
+    </transition>
+    <transition id="no_stands" name="No stands" x="240" y="100">
+      <guard>count(params.stands) == 0</guard>
+    </transition>
+    <!-- done is tried first: next re-enters show, so done would otherwise see the same End_Petri_Net -->
+    <transition id="next" name="Next stand" x="220" y="160">
+      <on type="End_Petri_Net"/>
+      <guard>msg.id == 'TOUR_SHOW' &amp;&amp; vars.i + 1 &lt; count(params.stands)</guard>
+      <set var="shown">msg.status == 'ok' &amp;&amp; msg.result == 'ok' ? vars.shown + 1 : vars.shown</set>
+      <log>'TOUR: stand ' + vars.i + ' ' + msg.status + ' ' + msg.result</log>
+      <set var="i">vars.i + 1</set>
+    </transition>
+    <transition id="done" name="Done" x="120" y="230" priority="1">
+      <on type="End_Petri_Net"/>
+      <guard>msg.id == 'TOUR_SHOW' &amp;&amp; vars.i + 1 >= count(params.stands)</guard>
+      <set var="shown">msg.status == 'ok' &amp;&amp; msg.result == 'ok' ? vars.shown + 1 : vars.shown</set>
+      <set var="return">vars.shown</set>
+    </transition>
+  </transitions>
+  <arcs>
+    <arc from="start" to="begin"/>
+    <arc from="begin" to="show"/>
+    <arc from="start" to="no_stands"/>
+    <arc from="no_stands" to="end"/>
+    <arc from="show" to="next"/>
+    <arc from="next" to="show"/>
+    <arc from="show" to="done"/>
+    <arc from="done" to="end"/>
+  </arcs>
+</net>
+""";
+
+    public static final String GUIDED_TOUR_XML = """
+<?xml version="1.0" encoding="UTF-8"?>
+<net xmlns="urn:robograph:net:1" name="GUIDED_TOUR">
+  <description>Fleet level: send params.robot a serial TOUR of params.stands and wait for it to end; return its result.</description>
+  <parameters>
+    <param name="robot" type="string"/>
+    <param name="stands" type="list"/>
+  </parameters>
+  <variables>
+    <var name="return" type="any" initial="null"/>
+  </variables>
+  <places>
+    <place id="touring" name="Touring" marked="true" x="120" y="60">
+      <run net="TOUR" id="'tour_' + params.robot" to="params.robot + '/dispatch'" mode="serial" priority="0">
+        <arg name="stands">params.stands</arg>
+      </run>
+    </place>
+    <place id="end" name="END" final="true" x="120" y="200"/>
+  </places>
+  <transitions>
+    <transition id="ended" name="Tour ended" x="120" y="130">
+      <on type="End_Petri_Net"/>
+      <guard>msg.id == 'tour_' + params.robot</guard>
+      <set var="return">msg.result</set>
+    </transition>
+  </transitions>
+  <arcs>
+    <arc from="touring" to="ended"/>
+    <arc from="ended" to="end"/>
+  </arcs>
+</net>
+""";
+
     private static final Map<String, PetriNet> NETS = Map.of(
+            "TOUR", NetReader.read(TOUR_XML, "FleetNets.TOUR"),
+            "GUIDED_TOUR", NetReader.read(GUIDED_TOUR_XML, "FleetNets.GUIDED_TOUR"),
             "GO_POINT_GOAL", NetReader.read(GO_POINT_GOAL_XML, "FleetNets.GO_POINT_GOAL"),
             "INVESTIGATE", NetReader.read(INVESTIGATE_XML, "FleetNets.INVESTIGATE"),
             "DOCK", NetReader.read(DOCK_XML, "FleetNets.DOCK"));
