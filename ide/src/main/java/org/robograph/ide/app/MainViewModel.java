@@ -5,6 +5,7 @@ import javafx.beans.property.SimpleObjectProperty;
 import javafx.beans.property.SimpleStringProperty;
 import javafx.beans.property.StringProperty;
 import org.robograph.ide.editor.EditorViewModel;
+import org.robograph.ide.playback.PlaybackViewModel;
 
 /** The shell: which mode is shown, and the window title. */
 public final class MainViewModel {
@@ -12,17 +13,29 @@ public final class MainViewModel {
     private final StartOptions options;
     private final ObjectProperty<Mode> mode = new SimpleObjectProperty<>(Mode.EDITOR);
     private final StringProperty title = new SimpleStringProperty();
+    private final PlaybackViewModel playback = new PlaybackViewModel();
 
     public MainViewModel(EditorViewModel editor, StartOptions options) {
         this.editor = editor;
         this.options = options;
         mode.set(options.initialMode());
+        if (!options.logs().isEmpty()) {
+            try {
+                playback.open(options.logs());
+            } catch (java.io.IOException | RuntimeException e) {
+                playback.statusProperty().set("Cannot open " + options.logs() + ": " + e.getMessage());
+            }
+        }
         title.bind(javafx.beans.binding.Bindings.createStringBinding(() -> mode.get() == Mode.EDITOR
                 ? editor.titleProperty().get() : mode.get().label() + " - RoboGraph", mode, editor.titleProperty()));
     }
 
     public EditorViewModel editor() {
         return editor;
+    }
+
+    public PlaybackViewModel playback() {
+        return playback;
     }
 
     public ObjectProperty<Mode> modeProperty() {
@@ -37,9 +50,7 @@ public final class MainViewModel {
     public String placeholderText(Mode m) {
         String asked = switch (m) {
             case MONITOR -> options.monitor().map(t -> "\n\nRequested: --monitor " + t).orElse("");
-            case PLAY_LOGGER -> options.logs().isEmpty() ? "" : "\n\nRequested: --play " + String.join(" ",
-                    options.logs().stream().map(Object::toString).toList());
-            case EDITOR -> "";
+            case PLAY_LOGGER, EDITOR -> "";
         };
         return m.notAvailableText() + asked;
     }

@@ -5,8 +5,7 @@ public enum Mode {
     EDITOR("Editor", true, ""),
     MONITOR("Monitor", false, "The live monitor is not available yet: it arrives with the monitor work "
             + "(connect to a broker, follow every dispatcher's Petri_Net_Status, \"why isn't it firing?\")."),
-    PLAY_LOGGER("Play-logger", false, "The play-logger is not available yet: it arrives with the play-logger "
-            + "work (open *.log.xml, play, step back and forth, seek).");
+    PLAY_LOGGER("Play-logger", true, "");
 
     private final String label;
     private final boolean available;

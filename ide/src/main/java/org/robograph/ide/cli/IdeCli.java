@@ -20,7 +20,7 @@ import picocli.CommandLine.Parameters;
  * Exit codes: 0 closed normally, 1 bad file, 2 no display or bad usage.
  */
 @Command(name = "ide", mixinStandardHelpOptions = true,
-        description = "The RoboGraph IDE: net editor (monitor and play-logger are not available yet).")
+        description = "The RoboGraph IDE: net editor and play-logger (the monitor is not available yet).")
 public final class IdeCli implements Callable<Integer> {
     @Parameters(arity = "0..1", paramLabel = "FILE", description = "a *.net.xml to open in the editor")
     Path file;
@@ -29,8 +29,8 @@ public final class IdeCli implements Callable<Integer> {
             + "(not available yet)")
     String monitor;
 
-    @Option(names = "--play", paramLabel = "LOG", arity = "1..*", description = "play these *.log.xml (not "
-            + "available yet)")
+    @Option(names = "--play", paramLabel = "LOG", arity = "1..*", description = "play these *.log.xml (merged on "
+            + "one timeline)")
     List<Path> logs = new ArrayList<>();
 
     @Option(names = "--catalog", paramLabel = "FILE", description = "message catalog JSON for the palette "
@@ -56,6 +56,12 @@ public final class IdeCli implements Callable<Integer> {
         if (monitor != null && !monitor.matches("[^:\\s]+:\\d{1,5}")) {
             err.println("robograph ide: --monitor wants HOST:PORT, got '" + monitor + "'");
             return 2;
+        }
+        for (Path log : logs) {
+            if (!Files.isRegularFile(log)) {
+                err.println("robograph ide: no such log: " + log);
+                return 1;
+            }
         }
         if (file != null && !Files.isRegularFile(file)) {
             err.println("robograph ide: no such file: " + file);
@@ -90,9 +96,6 @@ public final class IdeCli implements Callable<Integer> {
         List<String> out = new ArrayList<>();
         options.monitor().ifPresent(m -> out.add("robograph ide: the monitor (--monitor " + m
                 + ") is not available yet; the IDE shows its placeholder"));
-        if (!options.logs().isEmpty()) {
-            out.add("robograph ide: the play-logger (--play) is not available yet; the IDE shows its placeholder");
-        }
         return out;
     }
 }

@@ -231,7 +231,7 @@ class EditorUiTest {
         robot.clickOn("#mode-monitor");
         assertThat(robot.lookup("#placeholder-text").queryLabeled().getText()).contains("not available yet");
         robot.clickOn("#mode-play-logger");
-        assertThat(robot.lookup("#placeholder-play-logger").tryQuery()).isPresent();
+        assertThat(robot.lookup("#play-logger").tryQuery()).isPresent();
         robot.clickOn("#mode-editor");
         assertThat(robot.lookup("#editor").tryQuery()).isPresent();
     }

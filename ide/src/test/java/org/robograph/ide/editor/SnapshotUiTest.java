@@ -120,7 +120,7 @@ class SnapshotUiTest {
         robot.interact(() -> main.modeProperty().set(Mode.MONITOR));
         assertThat(snapshot(robot, "monitor-placeholder")).isGreaterThan(1);
         robot.interact(() -> main.modeProperty().set(Mode.PLAY_LOGGER));
-        assertThat(snapshot(robot, "play-logger-placeholder")).isGreaterThan(1);
+        assertThat(snapshot(robot, "play-logger-empty")).isGreaterThan(1);
     }
 
     /** A generated net of {@code n} places and {@code n} transitions in a grid, each joined to its neighbours. */

@@ -1,0 +1,90 @@
+package org.robograph.ide.playback;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Optional;
+import javafx.scene.Scene;
+import javafx.scene.control.Label;
+import javafx.scene.control.TabPane;
+import javafx.stage.Stage;
+import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.extension.ExtendWith;
+import org.robograph.ide.app.MainView;
+import org.robograph.ide.app.MainViewModel;
+import org.robograph.ide.app.Mode;
+import org.robograph.ide.app.StartOptions;
+import org.robograph.ide.editor.EditorPrompts;
+import org.robograph.ide.editor.EditorViewModel;
+import org.robograph.ide.editor.MessageCatalog;
+import org.robograph.ide.editor.RecentFiles;
+import org.robograph.nets.library.NetLibrary;
+import org.testfx.api.FxRobot;
+import org.testfx.framework.junit5.ApplicationExtension;
+import org.testfx.framework.junit5.Start;
+
+/** The Play-logger mode opened as {@code --play LOG} does, stepped with its buttons. */
+@Tag("ui")
+@ExtendWith(ApplicationExtension.class)
+class PlaybackUiTest {
+    MainViewModel main;
+
+    @Start
+    void start(Stage stage) throws Exception {
+        Path dir = Files.createTempDirectory("rg-play");
+        Path log = PlaybackViewModelTest.recordGoPoint(dir, "r1");
+        EditorViewModel editor = new EditorViewModel(MessageCatalog.builtIn(), NetLibrary.builtIn(),
+                new NoPrompts(), new RecentFiles(dir.resolve("recent.txt")));
+        main = new MainViewModel(editor, new StartOptions(Optional.empty(), Optional.empty(), List.of(log), Optional.empty()));
+        stage.setScene(new Scene(new MainView(main), 1000, 640));
+        stage.show();
+    }
+
+    /** The editor is not used here: every prompt is answered "no". */
+    static final class NoPrompts implements EditorPrompts {
+        @Override
+        public Unsaved unsavedChanges(String netName) {
+            return Unsaved.CANCEL;
+        }
+
+        @Override
+        public Optional<Path> chooseFileToOpen() {
+            return Optional.empty();
+        }
+
+        @Override
+        public Optional<Path> chooseFileToSave(String suggestedName) {
+            return Optional.empty();
+        }
+
+        @Override
+        public void showError(String title, String message) {
+            throw new AssertionError(title + ": " + message);
+        }
+    }
+
+    @Test
+    void opensInPlayLoggerModeAndStepsForwardAndBackWithTheButtons(FxRobot robot) {
+        assertThat(main.modeProperty().get()).isEqualTo(Mode.PLAY_LOGGER);
+        PlaybackViewModel vm = main.playback();
+        assertThat(vm.eventCount()).isGreaterThan(3);
+        while (vm.instances().isEmpty()) {
+            robot.clickOn("#play-forward");
+        }
+        TabPane tabs = robot.lookup("#play-tabs").queryAs(TabPane.class);
+        assertThat(tabs.getTabs()).singleElement().satisfies(t -> assertThat(t.getText()).contains("r1/dispatch g1")
+                .contains("GO_POINT"));
+        assertThat(vm.instance("r1/dispatch", "g1").orElseThrow().marking()).containsExactly("set_goal");
+        robot.clickOn("#play-last");
+        assertThat(vm.instance("r1/dispatch", "g1").orElseThrow().marking()).containsExactly("end");
+        assertThat(robot.lookup("#play-position").queryAs(Label.class).getText()).startsWith("Event " + vm.eventCount());
+        int end = vm.positionProperty().get();
+        robot.clickOn("#play-back");
+        assertThat(vm.positionProperty().get()).isEqualTo(end - 1);
+        robot.clickOn("#play-first");
+        assertThat(tabs.getTabs()).isEmpty();
+    }
+}
