@@ -34,7 +34,7 @@ public record DemoAcl(String robotToken, String fleetToken, String operatorToken
         y.append("roles:\n");
         y.append("  robot:\n");
         y.append("    publish: [{type: \"*\"}]\n");
-        y.append("    subscribe: [{type: \"*\"}]\n");
+        y.append("    subscribe: [{type: \"*\", from: \"${root}/*\"}, {type: \"*\", addressed: true}]\n");
         y.append("    query: [{type: \"*\"}]\n");
         y.append("    define: [\"*\"]\n");
         y.append("  fleet: {publish: [{type: \"*\"}], subscribe: [{type: \"*\"}], query: [{type: \"*\"}], define: [\"*\"]}\n");
