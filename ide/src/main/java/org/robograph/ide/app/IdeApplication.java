@@ -1,6 +1,7 @@
 package org.robograph.ide.app;
 
 import java.io.IOException;
+import java.util.Optional;
 import java.util.concurrent.atomic.AtomicReference;
 import javafx.application.Application;
 import javafx.scene.Scene;
@@ -43,11 +44,15 @@ public final class IdeApplication extends Application {
         options.file().ifPresent(editor::open);
         MainViewModel vm = new MainViewModel(editor, options);
         MainView view = new MainView(vm);
+        options.monitor().ifPresent(a -> vm.monitor().connect(a, "ide/monitor", Optional.ofNullable(System.getenv("ROBOGRAPH_TOKEN"))));
         stage.setScene(new Scene(view, 1200, 800));
         stage.titleProperty().bind(vm.titleProperty());
         stage.setOnCloseRequest(e -> {
             if (!vm.requestClose()) {
                 e.consume();
+            } else {
+                vm.monitor().close();
+                vm.playback().close();
             }
         });
         return view;

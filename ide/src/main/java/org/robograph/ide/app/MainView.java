@@ -8,6 +8,7 @@ import javafx.scene.control.ToggleGroup;
 import javafx.scene.layout.BorderPane;
 import javafx.scene.layout.HBox;
 import org.robograph.ide.editor.EditorView;
+import org.robograph.ide.monitor.MonitorView;
 import org.robograph.ide.playback.PlaybackView;
 
 /** The window's content: the mode switcher on top, the current mode below. */
@@ -20,6 +21,7 @@ public final class MainView extends BorderPane {
         editorView = new EditorView(vm.editor());
         views.put(Mode.EDITOR, editorView);
         views.put(Mode.PLAY_LOGGER, new PlaybackView(vm.playback()));
+        views.put(Mode.MONITOR, new MonitorView(vm.monitor(), vm.options().monitor().orElse("127.0.0.1:7000")));
         for (Mode m : Mode.values()) {
             if (!m.available()) {
                 views.put(m, new PlaceholderView(m, vm.placeholderText(m)));

@@ -5,6 +5,7 @@ import javafx.beans.property.SimpleObjectProperty;
 import javafx.beans.property.SimpleStringProperty;
 import javafx.beans.property.StringProperty;
 import org.robograph.ide.editor.EditorViewModel;
+import org.robograph.ide.monitor.MonitorViewModel;
 import org.robograph.ide.playback.PlaybackViewModel;
 
 /** The shell: which mode is shown, and the window title. */
@@ -14,9 +15,16 @@ public final class MainViewModel {
     private final ObjectProperty<Mode> mode = new SimpleObjectProperty<>(Mode.EDITOR);
     private final StringProperty title = new SimpleStringProperty();
     private final PlaybackViewModel playback = new PlaybackViewModel();
+    private final MonitorViewModel monitor;
 
     public MainViewModel(EditorViewModel editor, StartOptions options) {
+        this(editor, options, javafx.application.Platform::runLater);
+    }
+
+    /** {@code ui}: how broker events reach the monitor's state (the FX thread in the application). */
+    public MainViewModel(EditorViewModel editor, StartOptions options, java.util.concurrent.Executor ui) {
         this.editor = editor;
+        this.monitor = new MonitorViewModel(ui);
         this.options = options;
         mode.set(options.initialMode());
         if (!options.logs().isEmpty()) {
@@ -34,6 +42,14 @@ public final class MainViewModel {
         return editor;
     }
 
+    public MonitorViewModel monitor() {
+        return monitor;
+    }
+
+    public StartOptions options() {
+        return options;
+    }
+
     public PlaybackViewModel playback() {
         return playback;
     }
@@ -49,8 +65,7 @@ public final class MainViewModel {
     /** The placeholder text for a mode not written yet, naming what was asked for on the command line. */
     public String placeholderText(Mode m) {
         String asked = switch (m) {
-            case MONITOR -> options.monitor().map(t -> "\n\nRequested: --monitor " + t).orElse("");
-            case PLAY_LOGGER, EDITOR -> "";
+            case MONITOR, PLAY_LOGGER, EDITOR -> "";
         };
         return m.notAvailableText() + asked;
     }

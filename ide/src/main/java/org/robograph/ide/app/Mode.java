@@ -3,8 +3,7 @@ package org.robograph.ide.app;
 /** The IDE's modes; switchable at any time. */
 public enum Mode {
     EDITOR("Editor", true, ""),
-    MONITOR("Monitor", false, "The live monitor is not available yet: it arrives with the monitor work "
-            + "(connect to a broker, follow every dispatcher's Petri_Net_Status, \"why isn't it firing?\")."),
+    MONITOR("Monitor", true, ""),
     PLAY_LOGGER("Play-logger", true, "");
 
     private final String label;

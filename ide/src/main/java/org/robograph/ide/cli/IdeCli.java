@@ -20,13 +20,13 @@ import picocli.CommandLine.Parameters;
  * Exit codes: 0 closed normally, 1 bad file, 2 no display or bad usage.
  */
 @Command(name = "ide", mixinStandardHelpOptions = true,
-        description = "The RoboGraph IDE: net editor and play-logger (the monitor is not available yet).")
+        description = "The RoboGraph IDE: net editor and play-logger and live monitor.")
 public final class IdeCli implements Callable<Integer> {
     @Parameters(arity = "0..1", paramLabel = "FILE", description = "a *.net.xml to open in the editor")
     Path file;
 
     @Option(names = "--monitor", paramLabel = "HOST:PORT", description = "monitor the dispatchers on this broker "
-            + "(not available yet)")
+            + "(connects as ide/monitor; token from ROBOGRAPH_TOKEN)")
     String monitor;
 
     @Option(names = "--play", paramLabel = "LOG", arity = "1..*", description = "play these *.log.xml (merged on "
@@ -94,8 +94,6 @@ public final class IdeCli implements Callable<Integer> {
     /** What the command line asked for that is not written yet. */
     static List<String> notes(StartOptions options) {
         List<String> out = new ArrayList<>();
-        options.monitor().ifPresent(m -> out.add("robograph ide: the monitor (--monitor " + m
-                + ") is not available yet; the IDE shows its placeholder"));
         return out;
     }
 }

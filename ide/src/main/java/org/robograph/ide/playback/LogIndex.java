@@ -89,7 +89,9 @@ public final class LogIndex implements Closeable {
                 }
                 maxTime = Math.max(maxTime, next.time);
                 add(next.file, next.offset, next.length, next.hash, maxTime);
-                apply(state, next.file, next.hash, next.text);
+                if (next.parsed != null) {
+                    apply(state, next.file, next.hash, next.parsed);
+                }
                 if (count % CHECKPOINT_EVERY == 0) {
                     checkpoints.add(new LinkedHashMap<>(state));
                 }
@@ -196,7 +198,7 @@ public final class LogIndex implements Closeable {
         if (hashOf[e] == -2) {
             return;
         }
-        apply(state, fileOf[e], hashOf[e], line(e));
+        LogLine.parse(line(e)).ifPresent(l -> apply(state, fileOf[e], hashOf[e], l));
     }
 
     private String line(int e) {
@@ -215,11 +217,7 @@ public final class LogIndex implements Closeable {
         return new String(b.array(), StandardCharsets.UTF_8).strip();
     }
 
-    private void apply(Map<String, InstanceState> state, int file, int hash, String text) {
-        if (!text.startsWith("<status ")) {
-            return;
-        }
-        LogLine l = LogLine.parse(text).orElseThrow();
+    private void apply(Map<String, InstanceState> state, int file, int hash, LogLine l) {
         String id = l.attr("id").orElse("?");
         String key = dispatchers[file] + " " + id;
         InstanceState before = state.get(key);
@@ -291,7 +289,7 @@ public final class LogIndex implements Closeable {
         int hash;
         double time;
         double lastTime;
-        String text;
+        LogLine parsed;
 
         Cursor(int file, InputStream in) {
             this.file = file;
@@ -342,15 +340,18 @@ public final class LogIndex implements Closeable {
                     hashByName.put(l.attr("name").orElse(""), idx);
                     continue;
                 }
-                text = s;
                 hash = -2;
+                parsed = null;
                 if (element.equals("status")) {
-                    if (LogLine.parse(s).isEmpty()) {
+                    parsed = LogLine.parse(s).orElse(null);
+                    if (parsed == null) {
                         problems.add(files.get(file) + ":" + lineNo + ": unreadable status line skipped");
                         continue;
                     }
-                    lastTime = LogLine.quickAttr(s, "time").map(Double::parseDouble).orElse(lastTime);
-                    hash = LogLine.quickAttr(s, "net").map(hashByName::get).orElse(-1);
+                    String t = parsed.attributes().get("time");
+                    lastTime = t == null ? lastTime : Double.parseDouble(t);
+                    Integer h = hashByName.get(parsed.attributes().getOrDefault("net", ""));
+                    hash = h == null ? -1 : h;
                 }
                 time = lastTime;
                 hasLine = true;

@@ -8,7 +8,6 @@ import java.util.Map;
 import java.util.stream.Collectors;
 import javafx.animation.AnimationTimer;
 import javafx.collections.ObservableListBase;
-import javafx.scene.canvas.Canvas;
 import javafx.scene.control.Button;
 import javafx.scene.control.ComboBox;
 import javafx.scene.control.Label;
@@ -23,18 +22,10 @@ import javafx.scene.control.TextField;
 import javafx.scene.control.ToolBar;
 import javafx.scene.layout.BorderPane;
 import javafx.scene.layout.HBox;
-import javafx.scene.layout.Pane;
 import javafx.scene.layout.Priority;
 import javafx.scene.layout.VBox;
 import javafx.stage.FileChooser;
-import org.robograph.ide.canvas.AutoLayout;
-import org.robograph.ide.canvas.FxCanvasSurface;
-import org.robograph.ide.canvas.NetRenderer;
-import org.robograph.ide.canvas.RenderOverlay;
-import org.robograph.ide.canvas.Viewport;
-import org.robograph.ide.editor.document.Edits;
-import org.robograph.ide.editor.document.NetDocument;
-import org.robograph.ide.editor.document.NetNode;
+import org.robograph.ide.canvas.MarkedNetPane;
 
 /**
  * The Play-logger mode: a tab per instance (the net drawn from the log's XML with the marking at the
@@ -215,68 +206,26 @@ public final class PlaybackView extends BorderPane {
         });
     }
 
-    /** One instance's tab: its net, the overlay of its marking, state and variables. */
+    /** One instance's tab: its net with the marking overlay, state and variables above it. */
     private final class InstanceTab {
         final Tab tab = new Tab();
-        final Canvas canvas = new Canvas(600, 400);
         final Label info = new Label();
-        final RenderOverlay overlay = new RenderOverlay();
-        final NetRenderer renderer = new NetRenderer();
-        final Viewport viewport = new Viewport();
-        NetDocument doc;
+        final MarkedNetPane net = new MarkedNetPane();
 
         InstanceTab(InstanceState s) {
             tab.setClosable(false);
             tab.setId("play-tab-" + s.id());
-            overlay.showGrid = false;
-            overlay.playedMarkingActive = true;
-            vm.net(s.hash()).ifPresent(net -> {
-                doc = NetDocument.fromNet(net);
-                if (doc.hasUnpositionedNodes()) {
-                    Edits.reposition("layout", Map.of(), AutoLayout.layout(doc), Map.of(), Map.of()).apply(doc);
-                }
-            });
-            Pane holder = new Pane(canvas);
-            canvas.widthProperty().bind(holder.widthProperty());
-            canvas.heightProperty().bind(holder.heightProperty());
-            canvas.widthProperty().addListener((o, a, b) -> draw());
-            canvas.heightProperty().addListener((o, a, b) -> draw());
+            vm.net(s.hash()).ifPresent(net::setNet);
             info.setWrapText(true);
-            VBox.setVgrow(holder, Priority.ALWAYS);
-            tab.setContent(new VBox(4, info, holder));
+            VBox.setVgrow(net, Priority.ALWAYS);
+            tab.setContent(new VBox(4, info, net));
         }
 
         void show(InstanceState s) {
             tab.setText(s.dispatcher() + " " + s.id() + " (" + s.net() + ")");
             info.setText("State: " + s.state() + "   marking: " + s.marking() + s.lastFired().map(t -> "   fired: " + t)
                     .orElse("") + "   vars: " + s.vars());
-            overlay.playedMarking.clear();
-            overlay.playedMarking.addAll(s.marking());
-            overlay.firedTransition = s.lastFired().orElse("");
-            draw();
-        }
-
-        void draw() {
-            if (doc == null || canvas.getWidth() < 2 || canvas.getHeight() < 2) {
-                return;
-            }
-            double minX = Double.MAX_VALUE;
-            double minY = Double.MAX_VALUE;
-            double maxX = -Double.MAX_VALUE;
-            double maxY = -Double.MAX_VALUE;
-            List<NetNode> nodes = new java.util.ArrayList<>(doc.places());
-            nodes.addAll(doc.transitions());
-            for (NetNode n : nodes) {
-                minX = Math.min(minX, n.x());
-                minY = Math.min(minY, n.y());
-                maxX = Math.max(maxX, n.x());
-                maxY = Math.max(maxY, n.y());
-            }
-            if (!nodes.isEmpty()) {
-                viewport.fit(minX - 40, minY - 40, maxX + 40, maxY + 40, canvas.getWidth(), canvas.getHeight());
-            }
-            renderer.draw(doc, viewport, canvas.getWidth(), canvas.getHeight(), overlay,
-                    new FxCanvasSurface(canvas.getGraphicsContext2D()));
+            net.show(s.marking(), s.lastFired().orElse(""));
         }
     }
 

@@ -42,10 +42,10 @@ class IdeCliTest {
     }
 
     @Test
-    void monitorIsAcceptedAndSaidToBeNotAvailableYetAndPlayIsNot() {
+    void monitorAndPlayAreAvailableWithoutNotes() {
         StartOptions o = new StartOptions(Optional.empty(), Optional.of("localhost:7000"),
                 List.of(Path.of("a.log.xml")), Optional.empty());
-        assertThat(IdeCli.notes(o)).singleElement().satisfies(n -> assertThat(n).contains("monitor").contains("not available yet"));
+        assertThat(IdeCli.notes(o)).isEmpty();
         assertThat(o.initialMode()).isEqualTo(Mode.MONITOR);
         assertThat(StartOptions.none().initialMode()).isEqualTo(Mode.EDITOR);
     }

@@ -227,9 +227,9 @@ class EditorUiTest {
     }
 
     @Test
-    void modeSwitcherShowsHonestPlaceholders(FxRobot robot) {
+    void modeSwitcherShowsEveryMode(FxRobot robot) {
         robot.clickOn("#mode-monitor");
-        assertThat(robot.lookup("#placeholder-text").queryLabeled().getText()).contains("not available yet");
+        assertThat(robot.lookup("#monitor").tryQuery()).isPresent();
         robot.clickOn("#mode-play-logger");
         assertThat(robot.lookup("#play-logger").tryQuery()).isPresent();
         robot.clickOn("#mode-editor");

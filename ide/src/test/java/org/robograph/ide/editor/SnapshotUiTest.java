@@ -118,7 +118,7 @@ class SnapshotUiTest {
     @Test
     void placeholdersAreRenderedToo(FxRobot robot) throws Exception {
         robot.interact(() -> main.modeProperty().set(Mode.MONITOR));
-        assertThat(snapshot(robot, "monitor-placeholder")).isGreaterThan(1);
+        assertThat(snapshot(robot, "monitor-disconnected")).isGreaterThan(1);
         robot.interact(() -> main.modeProperty().set(Mode.PLAY_LOGGER));
         assertThat(snapshot(robot, "play-logger-empty")).isGreaterThan(1);
     }

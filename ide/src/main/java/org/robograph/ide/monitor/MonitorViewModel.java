@@ -1,0 +1,307 @@
+package org.robograph.ide.monitor;
+
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.HashSet;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.Set;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.Executor;
+import javafx.beans.property.SimpleStringProperty;
+import javafx.beans.property.StringProperty;
+import javafx.collections.FXCollections;
+import javafx.collections.ObservableList;
+import javafx.collections.ObservableMap;
+import org.robograph.jipc.client.JipcClient;
+import org.robograph.jipc.client.Message;
+import org.robograph.jipc.client.Reply;
+import org.robograph.nets.model.PetriNet;
+import org.robograph.nets.xml.NetReader;
+
+/**
+ * The monitor without a toolkit: connects to a broker, follows {@code Petri_Net_Status} of every
+ * dispatcher, asks each dispatcher it finds (from the catalog: publishers of the dispatcher types; or
+ * from the first status it sends) for its {@code Petri_Net_Snapshot} so that attaching late shows the true
+ * state, and fetches each net's XML with {@code Petri_Net_Definition}. Everything from the broker reaches
+ * the state through {@code ui} (the view passes {@code Platform::runLater}, tests a serial executor).
+ */
+public final class MonitorViewModel implements AutoCloseable {
+    static final String STATUS = "Petri_Net_Status";
+    static final String END = "End_Petri_Net";
+    static final String SNAPSHOT = "Petri_Net_Snapshot";
+    static final String DEFINITION = "Petri_Net_Definition";
+    private static final Duration QUERY_TIMEOUT = Duration.ofSeconds(10);
+
+    private final Executor ui;
+    private final ObservableList<MonitoredInstance> instances = FXCollections.observableArrayList();
+    private final ObservableMap<String, DispatcherQueue> queues = FXCollections.observableHashMap();
+    private final ObservableList<String> dispatchers = FXCollections.observableArrayList();
+    private final StringProperty status = new SimpleStringProperty("Not connected.");
+    private final Map<String, MonitoredInstance> byKey = new LinkedHashMap<>();
+    private final Map<String, PetriNet> nets = new HashMap<>();
+    private final Map<String, String> hashByName = new HashMap<>();
+    private final Set<String> definitionsAsked = new HashSet<>();
+    private final Set<String> snapshotInFlight = new HashSet<>();
+    private final Set<String> snapshotAgain = new HashSet<>();
+    private final Map<String, Long> lastSeq = new HashMap<>();
+    private final Map<String, Long> lastSeen = new java.util.concurrent.ConcurrentHashMap<>();
+    private JipcClient client;
+
+    public MonitorViewModel(Executor ui) {
+        this.ui = ui;
+    }
+
+    /** {@code host:port} as typed or given to {@code --monitor}; a bad address sets the status. */
+    public CompletableFuture<Void> connect(String hostPort, String name, Optional<String> token) {
+        int colon = hostPort.lastIndexOf(':');
+        try {
+            return connect(hostPort.substring(0, colon), Integer.parseInt(hostPort.substring(colon + 1)), name, token);
+        } catch (RuntimeException e) {
+            ui.execute(() -> status.set("Not a host:port: '" + hostPort + "'"));
+            return CompletableFuture.failedFuture(e);
+        }
+    }
+
+    /** Connects and starts following; completes when connected and subscribed. */
+    public CompletableFuture<Void> connect(String host, int port, String name, Optional<String> token) {
+        close();
+        JipcClient.Builder b = JipcClient.builder().address(host, port).name(name);
+        token.ifPresent(b::token);
+        client = b.build();
+        ui.execute(() -> status.set("Connecting to " + host + ":" + port + " as " + name + "..."));
+        return client.connect().whenComplete((ok, err) -> {
+            if (err != null) {
+                ui.execute(() -> status.set("Cannot connect to " + host + ":" + port + ": " + err.getMessage()));
+            }
+        }).thenRun(() -> {
+            client.subscribe(STATUS, m -> ui.execute(() -> onStatus(m)));
+            client.subscribe(END, m -> ui.execute(() -> onEnd(m)));
+            // when each type was last seen, for "why isn't it firing?" (kept off the UI thread)
+            client.subscribe("*", m -> lastSeen.put(m.type(), m.timestamp()));
+            ui.execute(() -> status.set("Connected to " + host + ":" + port + " as " + name + "."));
+            client.catalog().thenAccept(entries -> ui.execute(() -> {
+                for (var e : entries) {
+                    if (e.type().equals(STATUS) || e.type().equals(SNAPSHOT)) {
+                        e.publishers().forEach(this::attach);
+                        e.subscribers().stream().filter(s -> e.type().equals(SNAPSHOT)).forEach(this::attach);
+                    }
+                }
+            }));
+        });
+    }
+
+    public ObservableList<MonitoredInstance> instances() {
+        return instances;
+    }
+
+    public ObservableMap<String, DispatcherQueue> queues() {
+        return queues;
+    }
+
+    public ObservableList<String> dispatchers() {
+        return dispatchers;
+    }
+
+    public StringProperty statusProperty() {
+        return status;
+    }
+
+    public Optional<MonitoredInstance> instance(String dispatcher, String id) {
+        return Optional.ofNullable(byKey.get(dispatcher + " " + id));
+    }
+
+    /** The net of a hash, once its definition arrived. */
+    public Optional<PetriNet> net(String hash) {
+        return Optional.ofNullable(nets.get(hash));
+    }
+
+    /** Starts following a dispatcher: asks its snapshot (once at a time; again if asked meanwhile). */
+    void attach(String dispatcher) {
+        if (dispatcher == null || dispatcher.isEmpty()) {
+            return;
+        }
+        if (!dispatchers.contains(dispatcher)) {
+            dispatchers.add(dispatcher);
+        }
+        if (!snapshotInFlight.add(dispatcher)) {
+            snapshotAgain.add(dispatcher);
+            return;
+        }
+        client.query(SNAPSHOT, Map.of(), dispatcher, QUERY_TIMEOUT).whenComplete((r, err) -> ui.execute(() -> {
+            snapshotInFlight.remove(dispatcher);
+            if (err != null) {
+                status.set("No snapshot from " + dispatcher + ": " + err.getMessage());
+            } else {
+                applySnapshot(dispatcher, r);
+            }
+            if (snapshotAgain.remove(dispatcher)) {
+                attach(dispatcher);
+            }
+        }));
+    }
+
+    @SuppressWarnings("unchecked")
+    private void applySnapshot(String dispatcher, Reply r) {
+        Map<String, Object> d = r.data();
+        long seq = number(d.get("seq"));
+        if (d.get("nets") instanceof Map<?, ?> m) {
+            m.forEach((h, n) -> {
+                hashByName.put(String.valueOf(n), String.valueOf(h));
+                askDefinition(dispatcher, String.valueOf(h));
+            });
+        }
+        if (seq >= lastSeq.getOrDefault(dispatcher, -1L)) {
+            lastSeq.put(dispatcher, seq);
+            byKey.values().removeIf(i -> i.dispatcher().equals(dispatcher) && !i.state().startsWith("ended"));
+            for (Object o : (List<Object>) d.getOrDefault("instances", List.of())) {
+                Map<String, Object> i = (Map<String, Object>) o;
+                String id = String.valueOf(i.get("id"));
+                MonitoredInstance before = byKey.get(dispatcher + " " + id);
+                put(new MonitoredInstance(dispatcher, id, String.valueOf(i.get("net")), String.valueOf(i.get("hash")),
+                        String.valueOf(i.get("state")), strings(i.get("marking")), (Map<String, Object>) i.getOrDefault("vars",
+                        Map.of()), before == null ? Optional.empty() : before.lastFired(),
+                        String.valueOf(i.get("owner")), (int) number(i.get("priority")), seq));
+            }
+        }
+        queues.put(dispatcher, new DispatcherQueue(dispatcher, d.get("serial") == null ? "" : String.valueOf(d.get("serial")),
+                strings(d.get("suspended")), strings(d.get("queued")), seq));
+        publish();
+    }
+
+    private void askDefinition(String dispatcher, String hash) {
+        if (nets.containsKey(hash) || !definitionsAsked.add(hash)) {
+            return;
+        }
+        client.query(DEFINITION, Map.of("hash", hash), dispatcher, QUERY_TIMEOUT).whenComplete((r, err) -> ui.execute(() -> {
+            if (err != null || !(r.data().get("xml") instanceof String xml)) {
+                definitionsAsked.remove(hash);
+                status.set("No definition of net " + hash + " from " + dispatcher);
+                return;
+            }
+            nets.put(hash, NetReader.read(xml, dispatcher + " net " + hash));
+            publish();
+        }));
+    }
+
+    @SuppressWarnings("unchecked")
+    private void onStatus(Message m) {
+        Map<String, Object> d = m.data();
+        String dispatcher = String.valueOf(d.getOrDefault("dispatcher", m.from()));
+        long seq = number(d.get("seq"));
+        if (!dispatchers.contains(dispatcher)) {
+            attach(dispatcher);
+        }
+        if (seq <= lastSeq.getOrDefault(dispatcher, -1L)) {
+            return;
+        }
+        lastSeq.put(dispatcher, seq);
+        String id = String.valueOf(d.get("id"));
+        String kind = String.valueOf(d.get("kind"));
+        MonitoredInstance before = byKey.get(dispatcher + " " + id);
+        String net = String.valueOf(d.get("net"));
+        String hash = before != null ? before.hash() : hashByName.getOrDefault(net, "");
+        Map<String, Object> vars = new LinkedHashMap<>(before == null ? Map.of() : before.vars());
+        if (d.get("vars") instanceof Map<?, ?> v) {
+            vars.putAll((Map<String, Object>) v);
+        }
+        String state = switch (kind) {
+            case "started", "resumed", "fired" -> "running";
+            case "ended" -> "ended:" + d.get("status");
+            default -> kind;
+        };
+        Optional<String> fired = kind.equals("fired") ? Optional.ofNullable((String) d.get("transition"))
+                : before == null || kind.equals("started") ? Optional.empty() : before.lastFired();
+        put(new MonitoredInstance(dispatcher, id, net, hash, state, strings(d.get("marking")), vars, fired,
+                before == null ? "" : before.owner(), before == null ? 0 : before.priority(), seq));
+        if (!kind.equals("fired") || hash.isEmpty()) {
+            attach(dispatcher); // queue, owner, priority and new nets come with the snapshot
+        }
+        publish();
+    }
+
+    private void onEnd(Message m) {
+        status.set("End_Petri_Net " + m.data().get("id") + ": " + m.data().get("status"));
+    }
+
+    private void put(MonitoredInstance i) {
+        byKey.put(i.key(), i);
+    }
+
+    private void publish() {
+        instances.setAll(new ArrayList<>(byKey.values()));
+    }
+
+    private static long number(Object o) {
+        return o instanceof Number n ? n.longValue() : 0;
+    }
+
+    private static List<String> strings(Object o) {
+        if (o instanceof List<?> l) {
+            return l.stream().map(String::valueOf).toList();
+        }
+        return o == null ? List.of() : List.of(String.valueOf(o));
+    }
+
+    /** When a message of {@code type} was last seen (broker timestamp, ms), if since connecting. */
+    public Optional<Long> lastSeen(String type) {
+        return Optional.ofNullable(lastSeen.get(type));
+    }
+
+    /**
+     * "Why isn't it firing?": the unmarked input places, marked inhibitor places and occupied output
+     * places ({@code FiringRule.blocking}) of a transition in the instance's current marking, then the
+     * trigger it waits for and when that type was last seen.
+     */
+    public String whyNotFiring(MonitoredInstance instance, String transitionId) {
+        Optional<PetriNet> net = net(instance.hash());
+        if (net.isEmpty()) {
+            return "The net of " + instance.id() + " has not arrived yet.";
+        }
+        org.robograph.nets.model.FiringRule rule = org.robograph.nets.model.FiringRule.of(net.get());
+        Optional<Integer> t = rule.transitionIndex(transitionId);
+        if (t.isEmpty()) {
+            return "No transition '" + transitionId + "' in " + net.get().name() + ".";
+        }
+        int[] marked = instance.marking().stream().map(rule::placeIndex).flatMap(Optional::stream).mapToInt(i -> i).toArray();
+        org.robograph.nets.model.Marking m = org.robograph.nets.model.Marking.of(rule.placeCount(), marked);
+        org.robograph.nets.model.FiringRule.Blocking b = rule.blocking(m, t.get());
+        StringBuilder out = new StringBuilder();
+        if (!b.unmarkedInputs().isEmpty()) {
+            out.append("Input places without a mark: ").append(String.join(", ", b.unmarkedInputs())).append(".\n");
+        }
+        if (!b.markedInhibitors().isEmpty()) {
+            out.append("Marked places behind inhibitor arcs: ").append(String.join(", ", b.markedInhibitors())).append(".\n");
+        }
+        if (!b.occupiedOutputs().isEmpty()) {
+            out.append("Output places already marked (contact): ").append(String.join(", ", b.occupiedOutputs())).append(".\n");
+        }
+        if (out.length() == 0) {
+            out.append("Enabled by the marking.\n");
+        }
+        net.get().transitions().stream().filter(x -> x.id().equals(transitionId)).findFirst().ifPresent(x -> {
+            org.robograph.nets.model.Trigger trigger = x.trigger().orElse(null);
+            if (trigger instanceof org.robograph.nets.model.Trigger.OnMessage on) {
+                out.append("Waits for a message ").append(on.type()).append(on.from().map(f -> " from " + f).orElse(""));
+                out.append(lastSeen(on.type()).map(ms -> "; last seen " + java.time.Instant.ofEpochMilli(ms))
+                        .orElse("; not seen since the monitor connected")).append('.');
+            } else if (trigger instanceof org.robograph.nets.model.Trigger.OnTimer timer) {
+                out.append("Waits for timer '").append(timer.name()).append("' to expire.");
+            } else {
+                out.append("Immediate (no trigger).");
+            }
+            x.guard().ifPresent(g -> out.append(" Guard: ").append(g.source()));
+        });
+        return out.toString();
+    }
+
+    @Override
+    public void close() {
+        if (client != null) {
+            client.close();
+        }
+    }
+}
