@@ -60,8 +60,7 @@ public final class PlaybackViewModel {
         }
         status.set(s.toString());
         state = index.stateAt(0);
-        position.set(0);
-        publish();
+        moveTo(0);
     }
 
     public Optional<LogIndex> index() {
@@ -133,8 +132,7 @@ public final class PlaybackViewModel {
             return false;
         }
         index.applyEvent(state, position.get());
-        position.set(position.get() + 1);
-        publish();
+        moveTo(position.get() + 1);
         return true;
     }
 
@@ -153,8 +151,7 @@ public final class PlaybackViewModel {
         }
         int p = Math.max(0, Math.min(index.size(), to));
         state = index.stateAt(p);
-        position.set(p);
-        publish();
+        moveTo(p);
     }
 
     /** Jumps to after event number {@code n} (1-based, as the list shows it). */
@@ -192,20 +189,21 @@ public final class PlaybackViewModel {
         if (target - position.get() > LogIndex.CHECKPOINT_EVERY) {
             seek(target);
         } else {
-            while (position.get() < target) {
-                index.applyEvent(state, position.get());
-                position.set(position.get() + 1);
+            int p = position.get();
+            while (p < target) {
+                index.applyEvent(state, p++);
             }
-            publish();
+            moveTo(p);
         }
         if (position.get() >= index.size()) {
             pause();
         }
     }
 
-    private void publish() {
-        int p = position.get();
-        time.set(p == 0 ? (index.size() == 0 ? 0 : Math.min(0, index.time(0))) : index.time(p - 1));
+    /** Time first, so that listeners of the position see the time of that position. */
+    private void moveTo(int p) {
+        time.set(p == 0 ? 0 : index.time(p - 1));
+        position.set(p);
         instances.setAll(state.values());
     }
 

@@ -31,6 +31,7 @@ import org.testfx.framework.junit5.Start;
 @ExtendWith(ApplicationExtension.class)
 class PlaybackUiTest {
     MainViewModel main;
+    Scene scene;
 
     @Start
     void start(Stage stage) throws Exception {
@@ -39,7 +40,8 @@ class PlaybackUiTest {
         EditorViewModel editor = new EditorViewModel(MessageCatalog.builtIn(), NetLibrary.builtIn(),
                 new NoPrompts(), new RecentFiles(dir.resolve("recent.txt")));
         main = new MainViewModel(editor, new StartOptions(Optional.empty(), Optional.empty(), List.of(log), Optional.empty()));
-        stage.setScene(new Scene(new MainView(main), 1000, 640));
+        scene = new Scene(new MainView(main), 1000, 640);
+        stage.setScene(scene);
         stage.show();
     }
 
@@ -86,5 +88,26 @@ class PlaybackUiTest {
         assertThat(vm.positionProperty().get()).isEqualTo(end - 1);
         robot.clickOn("#play-first");
         assertThat(tabs.getTabs()).isEmpty();
+    }
+
+    @Test
+    void aPlayedLogIsRenderedToANonBlankSnapshot(FxRobot robot) throws Exception {
+        PlaybackViewModel vm = main.playback();
+        robot.interact(() -> {
+            vm.seek(0);
+            while (!vm.instance("r1/dispatch", "g1").map(i -> i.marking().contains("go")).orElse(false)) {
+                vm.stepForward();
+            }
+        });
+        javafx.scene.image.WritableImage[] img = new javafx.scene.image.WritableImage[1];
+        robot.interact(() -> img[0] = scene.snapshot(null));
+        int w = (int) img[0].getWidth();
+        int h = (int) img[0].getHeight();
+        int[] argb = new int[w * h];
+        img[0].getPixelReader().getPixels(0, 0, w, h, javafx.scene.image.PixelFormat.getIntArgbInstance(), argb, 0, w);
+        Path dir = Path.of("target", "snapshots");
+        Files.createDirectories(dir);
+        Files.write(dir.resolve("play-logger-go-point.png"), org.robograph.ide.canvas.PngEncoder.encode(argb, w, h));
+        assertThat(java.util.Arrays.stream(argb).distinct().count()).isGreaterThan(20);
     }
 }
