@@ -4,6 +4,9 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
 import java.io.PrintStream;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 import java.util.concurrent.Callable;
@@ -47,6 +50,9 @@ public final class DemoCli implements Callable<Integer> {
 
     @Option(names = "--http-port", defaultValue = "8080", description = "web monitor port, a free one if busy (default ${DEFAULT-VALUE}; 0: any)")
     int httpPort;
+
+    @Option(names = "--kill", paramLabel = "ROBOT@SECONDS", description = "kill ROBOT's agent at that simulated time (repeatable), e.g. r3@40")
+    List<String> kill = new ArrayList<>();
 
     @Option(names = "--status-every", defaultValue = "3", paramLabel = "SECONDS", description = "wall seconds between status lines (default ${DEFAULT-VALUE})")
     double statusEvery;
@@ -95,7 +101,7 @@ public final class DemoCli implements Callable<Integer> {
         }
         try {
             Map<String, Object> s = new Demo(new Demo.Options(n, scenario, speed, Optional.ofNullable(duration), headless,
-                    port, httpPort, statusEvery), out).run(stopSignal);
+                    port, httpPort, statusEvery, kills()), out).run(stopSignal);
             if (summary != null) {
                 new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT).writeValue(summary.toFile(), s);
                 out.println("summary written to " + summary);
@@ -112,6 +118,19 @@ public final class DemoCli implements Callable<Integer> {
                 }
             }
         }
+    }
+
+    private Map<String, Double> kills() {
+        Map<String, Double> k = new LinkedHashMap<>();
+        for (String s : kill) {
+            int at = s.indexOf('@');
+            try {
+                k.put(s.substring(0, at), Double.parseDouble(s.substring(at + 1)));
+            } catch (RuntimeException e) {
+                throw new CommandLine.ParameterException(new CommandLine(this), "--kill: ROBOT@SECONDS, not '" + s + "'");
+            }
+        }
+        return k;
     }
 
     public static void main(String[] args) {

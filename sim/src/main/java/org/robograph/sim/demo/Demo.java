@@ -47,7 +47,10 @@ public final class Demo {
 
     /** What to run. {@code duration}: simulated seconds (empty: until stopped). {@code httpPort} 0: any free port. */
     public record Options(int robots, String scenario, double speed, Optional<Double> duration, boolean headless,
-                          int brokerPort, int httpPort, double statusEverySeconds) {
+                          int brokerPort, int httpPort, double statusEverySeconds, Map<String, Double> kills) {
+        public Options {
+            kills = Map.copyOf(kills);
+        }
     }
 
     private final Options options;
@@ -97,6 +100,7 @@ public final class Demo {
             }
             Optional<String> robotToken = Optional.of(acl.robotToken());
             sim.connect(host, port, robotToken);
+            Map<String, Agent> agents = new LinkedHashMap<>();
             for (String r : scenario.robots()) {
                 Pose p = scenario.starts().get(r);
                 ModuleContext ctx = new ModuleContext(r, host, port, robotToken, sim.robotTime());
@@ -104,7 +108,14 @@ public final class Demo {
                         WorldMaps.of(scenario.world()), new RobotPose(p.x(), p.y(), p.heading()), RobotGeometry.STANDARD,
                         true, nets));
                 open.add(0, agent);
+                agents.put(r, agent);
             }
+            for (String r : options.kills().keySet()) {
+                if (!agents.containsKey(r)) {
+                    throw new IllegalArgumentException("--kill " + r + ": no such robot (" + String.join(", ", agents.keySet()) + ")");
+                }
+            }
+            Map<String, Double> kills = new LinkedHashMap<>(options.kills());
             Optional<String> fleetToken = Optional.of(acl.fleetToken());
             FleetMonitor monitor = FleetMonitor.start(host, port, fleetToken, scenario, sim::time);
             open.add(0, monitor);
@@ -125,6 +136,15 @@ public final class Demo {
                 }
                 if (options.duration().isPresent() && sim.time() >= options.duration().get()) {
                     break;
+                }
+                for (var k : List.copyOf(kills.entrySet())) {
+                    if (sim.time() >= k.getValue()) {
+                        kills.remove(k.getKey());
+                        out.printf(Locale.ROOT, "--- t=%6.1f s: killing the agent of %s (its modules and dispatcher disconnect)%n",
+                                sim.time(), k.getKey());
+                        monitor.killed(k.getKey(), sim.time());
+                        agents.get(k.getKey()).close();
+                    }
                 }
                 if (scenario.endsWithFleetTask() && monitor.fleetTaskEnded()) {
                     out.println("the fleet task " + fleetNet.name() + " has ended");
@@ -240,6 +260,10 @@ public final class Demo {
         for (Map<String, Object> p : pre) {
             out.println("    " + p.get("robot") + " " + p.get("task") + " suspended t=" + p.get("suspendedAt") + " by "
                     + p.get("by") + ", resumed t=" + p.get("resumedAt"));
+        }
+        for (Map<String, Object> l : (List<Map<String, Object>>) s.get("lost")) {
+            out.println("  lost: " + l.get("robot") + " killed t=" + l.get("killedAt") + ", noticed t=" + l.get("noticedAt")
+                    + ", route taken over by " + l.get("takenOverBy"));
         }
         for (Object e : (List<?>) s.get("errors")) {
             out.println("  error: " + e);

@@ -29,6 +29,7 @@ public final class FleetMonitor implements AutoCloseable {
     private final List<Map<String, Object>> preemptions = new ArrayList<>();
     private final List<String> errors = new ArrayList<>();
     private volatile boolean fleetEnded;
+    private final Map<String, Map<String, Object>> lost = new LinkedHashMap<>();
 
     private static final class RobotState {
         double x = Double.NaN;
@@ -104,6 +105,12 @@ public final class FleetMonitor implements AutoCloseable {
             if ("fleet/dispatch".equals(d.get("dispatcher")) && "ended".equals(kind)) {
                 fleetEnded = true;
             }
+            String tr = String.valueOf(d.get("transition"));
+            if ("fleet/dispatch".equals(d.get("dispatcher")) && "fired".equals(kind) && tr.startsWith("gone_")) {
+                String r = tr.substring("gone_".length());
+                Map<String, Object> l = lost.computeIfAbsent(r, k -> lostEntry(k, null));
+                l.put("noticedAt", round(now.getAsDouble()));
+            }
             return;
         }
         String marking = d.get("marking") instanceof List<?> l ? String.join(",", l.stream().map(String::valueOf).toList()) : null;
@@ -137,7 +144,10 @@ public final class FleetMonitor implements AutoCloseable {
             p.put("resumedAt", null);
             preemptions.add(p);
         }
-        if ("started".equals(kind) && (id.startsWith("dock_") || id.startsWith("investigate_"))) {
+        if ("started".equals(kind) && id.startsWith("takeover_")) {
+            lost.computeIfAbsent(id.substring("takeover_".length()), k -> lostEntry(k, null)).put("takenOverBy", robot);
+        }
+        if ("started".equals(kind) && (id.startsWith("dock_") || id.startsWith("investigate_") || id.startsWith("takeover_"))) {
             for (Map<String, Object> p : preemptions) {
                 if (p.get("robot").equals(robot) && p.get("by") == null) {
                     p.put("by", net);
@@ -212,6 +222,20 @@ public final class FleetMonitor implements AutoCloseable {
         }
     }
 
+    /** The demo killed {@code robot}'s agent at simulated time {@code t}. */
+    public synchronized void killed(String robot, double t) {
+        lost.computeIfAbsent(robot, k -> lostEntry(k, null)).put("killedAt", round(t));
+    }
+
+    private static Map<String, Object> lostEntry(String robot, Double killedAt) {
+        Map<String, Object> l = new LinkedHashMap<>();
+        l.put("robot", robot);
+        l.put("killedAt", killedAt);
+        l.put("noticedAt", null);
+        l.put("takenOverBy", null);
+        return l;
+    }
+
     /** Whether a task of {@code fleet/dispatch} has ended. */
     public boolean fleetTaskEnded() {
         return fleetEnded;
@@ -259,6 +283,7 @@ public final class FleetMonitor implements AutoCloseable {
         out.put("robots", rs);
         out.put("alarms", alarms.stream().map(LinkedHashMap::new).toList());
         out.put("preemptions", preemptions.stream().map(LinkedHashMap::new).toList());
+        out.put("lost", lost.values().stream().map(LinkedHashMap::new).toList());
         out.put("errors", List.copyOf(errors));
         return out;
     }

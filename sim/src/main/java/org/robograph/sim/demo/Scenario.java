@@ -30,11 +30,13 @@ public interface Scenario {
     /** Whether the run ends when the fleet task ends (a tour), rather than at the duration or Ctrl-C. */
     boolean endsWithFleetTask();
 
-    /** The point of {@code robot}'s route within {@code radius} of (x, y), if any. */
+    /** The point of {@code robot}'s route, or else of any route (one taken over), within {@code radius} of (x, y). */
     default Optional<String> routePointNear(String robot, double x, double y, double radius) {
+        Vec2 at = new Vec2(x, y);
         return routes().getOrDefault(robot, List.of()).stream()
-                .filter(p -> p.position().distanceTo(new Vec2(x, y)) <= radius)
-                .map(NamedPoint::name).findFirst();
+                .filter(p -> p.position().distanceTo(at) <= radius).map(NamedPoint::name).findFirst()
+                .or(() -> routes().values().stream().flatMap(List::stream)
+                        .filter(p -> p.position().distanceTo(at) <= radius).map(NamedPoint::name).findFirst());
     }
 
     /** The named point of the world nearest to (x, y), for status lines. */

@@ -28,6 +28,12 @@ public record SurveillanceScenario(World world, List<String> robots, Map<String,
                                    Map<String, Double> dockBelow, Map<String, Double> chargeTo, double minChargeSeconds)
         implements Scenario {
     public static final double INTRUDER_AT = 10;
+    /**
+     * Simulated seconds without a robot's {@code battery} (1 Hz) before the fleet gives its route to another.
+     * Generous, because at 10x a loaded machine can hold messages back for a wall second or more while the
+     * simulated clock (and the fleet's timers) go on.
+     */
+    public static final double LOST_AFTER = 30;
     public static final double WEAK_DOCK_BELOW = 90.5;
     public static final double WEAK_CHARGE_TO = 91;
     public static final double DOCK_BELOW = 20;
@@ -78,6 +84,17 @@ public record SurveillanceScenario(World world, List<String> robots, Map<String,
         args.put("dock_below", new LinkedHashMap<>(dockBelow));
         args.put("charge_to", new LinkedHashMap<>(chargeTo));
         args.put("min_charge_seconds", minChargeSeconds);
+        Map<String, Object> takeover = new LinkedHashMap<>();
+        for (int i = 0; i < robots.size(); i++) {
+            String heir = robots.get((i + 1) % robots.size());
+            if (!heir.equals(robots.get(i))) {
+                List<Object> both = new ArrayList<>(((List<?>) r.get(heir)));
+                both.addAll((List<?>) r.get(robots.get(i)));
+                takeover.put(robots.get(i), both);
+            }
+        }
+        args.put("takeover", takeover);
+        args.put("lost_after", LOST_AFTER);
         return args;
     }
 
@@ -120,7 +137,7 @@ public record SurveillanceScenario(World world, List<String> robots, Map<String,
 
     @Override
     public PetriNet fleetNet() {
-        return SurveillanceNet.forRobots(robots);
+        return SurveillanceNet.forRobots(robots, "ground_truth");
     }
 
     @Override

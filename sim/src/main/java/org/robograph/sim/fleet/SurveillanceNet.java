@@ -15,24 +15,43 @@ import org.robograph.nets.xml.NetReader;
  * itself, the dispatcher's suspend/resume). A {@code battery} below {@code params.dock_below.rN} while idle
  * sends a serial DOCK of priority 10. One alarm goes to one robot: every {@code alarm_rN} takes the mark of
  * {@code ready} (so once one has fired the others are disabled for that message) and the immediate
- * {@code rearm} puts it back in the same step. An alarm while no robot is idle is not queued (dropped). "Nearest" compares {@code distance(...)} of each idle robot's latest
+ * {@code rearm} puts it back in the same step. An alarm while no robot is idle is not queued (dropped).
+ * Liveness: a robot's first {@code battery} (1 Hz) moves it from {@code waiting_rN} to {@code up_rN} and
+ * starts its timer {@code hb_rN}, every later one restarts it; silent for
+ * {@code params.lost_after} seconds, the robot moves from {@code up_rN} to {@code lost_rN}, is never chosen
+ * again, and the next robot in the list has its own patrol cancelled and gets a PATROL over
+ * {@code params.takeover.rN} (its own route followed by the lost one's, when given) or else the lost route. "Nearest" compares {@code distance(...)} of each idle robot's latest
  * {@code robot_pose} ({@code last('robot_pose', 'rN/*')}); ties go to the robot listed first.
  */
 public final class SurveillanceNet {
     public static final String NAME = "SURVEILLANCE";
     public static final int INVESTIGATE_PRIORITY = 5;
     public static final int DOCK_PRIORITY = 10;
-    static final String POSE = "robot_pose";
+    /** The pose type the library copy uses. */
+    public static final String ROBOT_POSE = "robot_pose";
 
     private SurveillanceNet() {
     }
 
     public static PetriNet forRobots(List<String> robots) {
-        return NetReader.read(xml(robots), "generated " + NAME + " for " + robots);
+        return forRobots(robots, ROBOT_POSE);
     }
 
-    /** The net's XML (what {@code nets/library/surveillance.net.xml} holds for r1, r2, r3). */
+    /**
+     * The net comparing distances on the latest {@code poseType} of each robot ({@code robot_pose}, or in a
+     * simulation the 10 Hz {@code ground_truth}: {@code robot_pose} comes at the odometry rate, 50 Hz per robot,
+     * which at 10x simulated speed is more than the fleet dispatcher should be made to step through).
+     */
+    public static PetriNet forRobots(List<String> robots, String poseType) {
+        return NetReader.read(xml(robots, poseType), "generated " + NAME + " for " + robots);
+    }
+
+    /** The net's XML for r1, r2, r3 is what {@code nets/library/surveillance.net.xml} should hold. */
     public static String xml(List<String> robots) {
+        return xml(robots, ROBOT_POSE);
+    }
+
+    public static String xml(List<String> robots, String poseType) {
         if (robots.isEmpty()) {
             throw new IllegalArgumentException("no robots");
         }
@@ -48,6 +67,8 @@ public final class SurveillanceNet {
         b.append("    <param name=\"dock_below\" type=\"map\"/>\n");
         b.append("    <param name=\"charge_to\" type=\"map\"/>\n");
         b.append("    <param name=\"min_charge_seconds\" type=\"number\" default=\"0\"/>\n");
+        b.append("    <param name=\"takeover\" type=\"map\" default=\"{:}\"/>\n");
+        b.append("    <param name=\"lost_after\" type=\"number\" default=\"10\"/>\n");
         b.append("  </parameters>\n");
         b.append("  <variables>\n");
         b.append("    <var name=\"n\" type=\"integer\" initial=\"0\"/>\n");
@@ -75,6 +96,12 @@ public final class SurveillanceNet {
                     .append(" investigating\" x=\"").append(x - 60).append("\" y=\"300\"/>\n");
             b.append("    <place id=\"docking_").append(r).append("\" name=\"").append(r).append(" docking\" x=\"")
                     .append(x + 60).append("\" y=\"300\"/>\n");
+            b.append("    <place id=\"waiting_").append(r).append("\" name=\"").append(r).append(" not heard yet\" x=\"")
+                    .append(x - 60).append("\" y=\"440\"/>\n");
+            b.append("    <place id=\"up_").append(r).append("\" name=\"").append(r).append(" up\" x=\"").append(x)
+                    .append("\" y=\"440\"/>\n");
+            b.append("    <place id=\"lost_").append(r).append("\" name=\"").append(r).append(" lost\" x=\"").append(x)
+                    .append("\" y=\"560\"/>\n");
         }
         b.append("  </places>\n");
         b.append("  <transitions>\n");
@@ -86,7 +113,7 @@ public final class SurveillanceNet {
             b.append("    <transition id=\"alarm_").append(r).append("\" name=\"Alarm: ").append(r)
                     .append(" nearest\" x=\"").append(x - 60).append("\" y=\"230\">\n");
             b.append("      <on type=\"intrusion_alarm\"/>\n");
-            b.append("      <guard>").append(escape(nearestGuard(robots, i))).append("</guard>\n");
+            b.append("      <guard>").append(escape(nearestGuard(robots, i, poseType))).append("</guard>\n");
             b.append("      <set var=\"n\">vars.n + 1</set>\n");
             b.append("      <set var=\"state_").append(r).append("\">'investigating'</set>\n");
             b.append("      <log>'SURVEILLANCE: alarm at ' + msg.x + ', ' + msg.y + ' -> ").append(r).append("'</log>\n");
@@ -121,6 +148,36 @@ public final class SurveillanceNet {
             b.append("      <guard>msg.net == 'DOCK'</guard>\n");
             b.append("      <set var=\"state_").append(r).append("\">'idle'</set>\n");
             b.append("    </transition>\n");
+            b.append("    <transition id=\"alive_").append(r).append("\" name=\"").append(r)
+                    .append(" alive\" x=\"").append(x + 60).append("\" y=\"500\">\n");
+            b.append("      <on type=\"battery\" from=\"").append(r).append("/*\"/>\n");
+            b.append("      <start-timer name=\"hb_").append(r).append("\" seconds=\"params.lost_after\"/>\n");
+            b.append("    </transition>\n");
+            b.append("    <transition id=\"heard_").append(r).append("\" name=\"").append(r)
+                    .append(" heard\" x=\"").append(x - 30).append("\" y=\"470\">\n");
+            b.append("      <on type=\"battery\" from=\"").append(r).append("/*\"/>\n");
+            b.append("      <start-timer name=\"hb_").append(r).append("\" seconds=\"params.lost_after\"/>\n");
+            b.append("    </transition>\n");
+            String heir = robots.get((i + 1) % robots.size());
+            b.append("    <transition id=\"gone_").append(r).append("\" name=\"").append(r)
+                    .append(" gone\" x=\"").append(x - 60).append("\" y=\"500\">\n");
+            b.append("      <on timer=\"hb_").append(r).append("\"/>\n");
+            b.append("      <set var=\"state_").append(r).append("\">'lost'</set>\n");
+            b.append("      <log>'SURVEILLANCE: ").append(r).append(" silent for ' + params.lost_after + ' s; ")
+                    .append(heir).append(" takes over its route'</log>\n");
+            if (!heir.equals(r)) {
+                // the heir's own patrol is cancelled, not suspended: two PATROLs on one dispatcher would share the child id PATROL_GO
+                // (<cancel> goes to this dispatcher only: the request is published to the heir's dispatcher by hand)
+                b.append("      <publish type=\"Cancel_Petri_Net\" to=\"'").append(heir).append("/dispatch'\">")
+                        .append("<field name=\"id\">'patrol_").append(heir).append("'</field>")
+                        .append("<field name=\"reason\">'taking over the route of ").append(r).append("'</field></publish>\n");
+                b.append("      <run net=\"PATROL\" id=\"'takeover_").append(r).append("'\" to=\"'").append(heir)
+                        .append("/dispatch'\" mode=\"serial\" priority=\"0\">\n");
+                b.append("        <arg name=\"points\">has(params.takeover, '").append(r).append("') ? params.takeover.")
+                        .append(r).append(" : params.routes.").append(r).append("</arg>\n");
+                b.append("      </run>\n");
+            }
+            b.append("    </transition>\n");
         }
         b.append("  </transitions>\n");
         b.append("  <arcs>\n");
@@ -140,6 +197,12 @@ public final class SurveillanceNet {
             b.append("    <arc from=\"low_").append(r).append("\" to=\"docking_").append(r).append("\"/>\n");
             b.append("    <arc from=\"docking_").append(r).append("\" to=\"docked_").append(r).append("\"/>\n");
             b.append("    <arc from=\"docked_").append(r).append("\" to=\"idle_").append(r).append("\"/>\n");
+            b.append("    <arc from=\"begin\" to=\"waiting_").append(r).append("\"/>\n");
+            b.append("    <arc from=\"waiting_").append(r).append("\" to=\"heard_").append(r).append("\"/>\n");
+            b.append("    <arc from=\"heard_").append(r).append("\" to=\"up_").append(r).append("\"/>\n");
+            b.append("    <arc from=\"up_").append(r).append("\" to=\"alive_").append(r).append("\" kind=\"read\"/>\n");
+            b.append("    <arc from=\"up_").append(r).append("\" to=\"gone_").append(r).append("\"/>\n");
+            b.append("    <arc from=\"gone_").append(r).append("\" to=\"lost_").append(r).append("\"/>\n");
         }
         b.append("  </arcs>\n");
         b.append("</net>\n");
@@ -147,24 +210,25 @@ public final class SurveillanceNet {
     }
 
     /** Robot i is idle, has a pose, and no other idle robot with a pose is nearer (ties: the earlier robot). */
-    static String nearestGuard(List<String> robots, int i) {
-        StringBuilder g = new StringBuilder(eligible(robots.get(i)));
+    static String nearestGuard(List<String> robots, int i, String poseType) {
+        StringBuilder g = new StringBuilder(eligible(robots.get(i), poseType));
         for (int j = 0; j < robots.size(); j++) {
             if (j == i) {
                 continue;
             }
-            g.append(" && (!(").append(eligible(robots.get(j))).append(") || ")
-                    .append(distance(robots.get(i))).append(j < i ? " < " : " <= ").append(distance(robots.get(j))).append(")");
+            g.append(" && (!(").append(eligible(robots.get(j), poseType)).append(") || ")
+                    .append(distance(robots.get(i), poseType)).append(j < i ? " < " : " <= ")
+                    .append(distance(robots.get(j), poseType)).append(")");
         }
         return g.toString();
     }
 
-    private static String eligible(String r) {
-        return "vars.state_" + r + " == 'idle' && last('" + POSE + "', '" + r + "/*') != null";
+    private static String eligible(String r, String poseType) {
+        return "vars.state_" + r + " == 'idle' && last('" + poseType + "', '" + r + "/*') != null";
     }
 
-    private static String distance(String r) {
-        String pose = "last('" + POSE + "', '" + r + "/*')";
+    private static String distance(String r, String poseType) {
+        String pose = "last('" + poseType + "', '" + r + "/*')";
         return "distance(" + pose + ".x, " + pose + ".y, msg.x, msg.y)";
     }
 

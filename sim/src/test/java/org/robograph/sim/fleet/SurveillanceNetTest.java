@@ -30,8 +30,10 @@ class SurveillanceNetTest {
         event(at, "robot_pose", "r3/localize", Map.of("x", x3, "y", 6.0, "theta", 0.0));
     }
 
-    private static Map<String, Object> args() {
-        return Map.of("routes", Map.of("r1", List.of(Map.of("x", 1, "y", 1)), "r2", List.of(Map.of("x", 2, "y", 2)),
+    private double lostAfter = 1000;
+
+    private Map<String, Object> args() {
+        return Map.of("lost_after", lostAfter, "takeover", Map.of("r2", List.of(Map.of("x", 3, "y", 3), Map.of("x", 2, "y", 2))),"routes", Map.of("r1", List.of(Map.of("x", 1, "y", 1)), "r2", List.of(Map.of("x", 2, "y", 2)),
                         "r3", List.of(Map.of("x", 3, "y", 3))),
                 "dock_x", 1, "dock_y", 6, "dock_below", Map.of("r1", 20, "r2", 20, "r3", 20),
                 "charge_to", Map.of("r1", 80, "r2", 80, "r3", 80));
@@ -101,7 +103,21 @@ class SurveillanceNetTest {
     }
 
     @Test
+    void aSilentRobotIsLostAndTheNextOneTakesOverItsRoute() throws Exception {
+        lostAfter = 5;
+        for (int t = 1; t <= 60; t++) {
+            event(t, "battery", "r1/battery", Map.of("percent", 50, "voltage", 24.0, "charging", false));
+            event(t, "battery", "r3/battery", Map.of("percent", 50, "voltage", 24.0, "charging", false));
+        }
+        event(1, "battery", "r2/battery", Map.of("percent", 50, "voltage", 24.0, "charging", false));
+        poses(1, 2, 9, 16);
+        event(12, "intrusion_alarm", "fleet/detector", Map.of("x", 10.0, "y", 6.0));
+        assertThat(runs()).containsExactly("r1/dispatch PATROL", "r2/dispatch PATROL", "r3/dispatch PATROL",
+                "r3/dispatch PATROL", "r3/dispatch INVESTIGATE");
+    }
+
+    @Test
     void theLibraryCopyIsTheNetGeneratedForThreeRobots() {
-        assertThat(SurveillanceNet.forRobots(ROBOTS).places()).hasSize(1 + 2 + 3 * 3);
+        assertThat(SurveillanceNet.forRobots(ROBOTS).places()).hasSize(1 + 2 + 3 * 6);
     }
 }

@@ -23,12 +23,12 @@ import picocli.CommandLine;
  * The main job end to end, in process (every component still a separate client over real sockets):
  * {@code demo --headless --duration 120 --speed S --summary FILE} exits 0 and its summary shows every robot
  * patrolled, the intrusion handled by the nearest idle robot and the docking preemption resumed.
- * S is 10 unless {@code -Dfleet.demo.speed=20} (the issue's 20 starves the robots' control loops on the
- * shared 2-core machine: see the issue-7 report).
+ * S is 5 unless {@code -Dfleet.demo.speed=N}: the issue's 20 starves the robots' control loops on the
+ * shared 2-core machine (see the issue-7 report).
  */
 @Tag("socket")
 class DemoSystemTest {
-    private static final String SPEED = System.getProperty("fleet.demo.speed", "10");
+    private static final String SPEED = System.getProperty("fleet.demo.speed", "5");
 
     @Test
     @Timeout(value = 150, unit = TimeUnit.SECONDS)

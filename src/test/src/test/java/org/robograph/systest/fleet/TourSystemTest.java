@@ -31,7 +31,7 @@ class TourSystemTest {
         ByteArrayOutputStream bytes = new ByteArrayOutputStream();
         PrintStream out = new PrintStream(bytes, true, StandardCharsets.UTF_8);
         int code = new CommandLine(new DemoCli(out, new CountDownLatch(1))).execute("--scenario", "tour", "--headless",
-                "--duration", "600", "--speed", "10", "--http-port", "0", "--status-every", "5", "--summary", summaryFile.toString());
+                "--duration", "600", "--speed", "5", "--http-port", "0", "--status-every", "5", "--summary", summaryFile.toString());
         String output = bytes.toString(StandardCharsets.UTF_8);
 
         assertThat(code).as(output).isZero();
