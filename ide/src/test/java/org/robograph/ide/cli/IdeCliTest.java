@@ -65,4 +65,12 @@ class IdeCliTest {
         assertThat(code).isEqualTo(1);
         assertThat(err.toString()).contains("no such file");
     }
+
+    @Test
+    void missingLogToPlayIsReported() {
+        StringWriter err = new StringWriter();
+        int code = new CommandLine(new IdeCli(new PrintWriter(err, true))).execute("--play", "no/such.log.xml");
+        assertThat(code).isEqualTo(1);
+        assertThat(err.toString()).contains("no such log").contains("no/such.log.xml");
+    }
 }
