@@ -30,6 +30,7 @@ public final class ExpressionEngine {
     public static final Set<String> SCOPE_NAMES = Set.of("params", "vars", "globals", "msg", "sender", "now", "timer");
 
     private static final ExpressionEngine SHARED = new ExpressionEngine();
+    private static final int CACHE_LIMIT = 20_000;
 
     private final JexlEngine jexl;
     private final JexlFeatures features;
@@ -75,7 +76,10 @@ public final class ExpressionEngine {
             return cached;
         }
         CompiledExpression compiled = new CompiledExpression(source, parse(source));
-        cache.putIfAbsent(source, compiled);
+        // bounded: an editor checks every keystroke's text, and those must not pile up for the session
+        if (cache.size() < CACHE_LIMIT) {
+            cache.putIfAbsent(source, compiled);
+        }
         return compiled;
     }
 
