@@ -156,6 +156,13 @@ public final class AgentCli implements Callable<Integer> {
     }
 
     public static void main(String[] args) {
+        // quiet by default: warnings on stderr (-Djipc.log.level=INFO for more)
+        if (System.getProperty("logback.configurationFile") == null) {
+            System.setProperty("logback.configurationFile", "jipc-broker-logback.xml");
+        }
+        if (System.getProperty("jipc.log.level") == null) {
+            System.setProperty("jipc.log.level", "WARN");
+        }
         System.exit(new CommandLine(new AgentCli()).execute(args));
     }
 }

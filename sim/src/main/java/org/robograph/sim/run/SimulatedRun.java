@@ -111,7 +111,12 @@ public final class SimulatedRun {
             request.put("args", args);
             dispatcher.request(OWNER, request);
             try {
-                return done.get((long) (options.wallTimeoutSeconds() * 1000), TimeUnit.MILLISECONDS);
+                Outcome outcome = done.get((long) (options.wallTimeoutSeconds() * 1000), TimeUnit.MILLISECONDS);
+                // the end is seen mid-step: let the loop finish that step (its last publishes) before closing
+                CompletableFuture<Void> stepDone = new CompletableFuture<>();
+                dispatcher.execute(() -> stepDone.complete(null));
+                stepDone.get(10, TimeUnit.SECONDS);
+                return outcome;
             } catch (TimeoutException e) {
                 return new Outcome(Optional.empty(), Optional.empty(),
                         Optional.of("no end within " + options.wallTimeoutSeconds() + " s of wall time"),
