@@ -4,6 +4,7 @@ import java.time.Duration;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
+import java.util.concurrent.CompletionStage;
 import java.util.concurrent.TimeUnit;
 import org.robograph.agent.control.FaceModule;
 import org.robograph.agent.control.SpeechModule;
@@ -114,6 +115,16 @@ public final class Agent implements AutoCloseable {
 
     public Dispatcher dispatcher() {
         return dispatcher;
+    }
+
+    /**
+     * Completes when the robot knows where it is (its navigator has the first {@code robot_pose}). A
+     * simulation started at many times real time can take seconds of robot time to get there on a
+     * cold JVM, so whoever starts a task right after start-up waits for this first.
+     */
+    public CompletionStage<Void> located() {
+        return modules.stream().filter(NavigatorModule.class::isInstance).map(NavigatorModule.class::cast)
+                .findFirst().orElseThrow().located();
     }
 
     @Override

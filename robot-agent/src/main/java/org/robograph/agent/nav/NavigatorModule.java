@@ -5,6 +5,8 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.CompletionStage;
 import org.robograph.agent.app.ModuleContext;
 import org.robograph.agent.app.RobotModule;
 import org.robograph.jipc.client.Message;
@@ -23,6 +25,7 @@ public final class NavigatorModule extends RobotModule {
     public static final java.time.Duration POSE_WAIT = java.time.Duration.ofSeconds(3);
 
     private Optional<RobotPose> pose = Optional.empty();
+    private final CompletableFuture<Void> located = new CompletableFuture<>();
     private Message waiting;
     private org.robograph.agent.app.RobotTime.Cancellable waitTimer;
 
@@ -38,6 +41,7 @@ public final class NavigatorModule extends RobotModule {
                 "Answer to set_goal: ok when there is a path (list of [x, y], m) to the goal or, exact=false, to the free point nearest to it.");
         on("robot_pose", m -> {
             pose = Optional.of(new RobotPose(number(m.data(), "x", 0), number(m.data(), "y", 0), number(m.data(), "theta", 0)));
+            located.complete(null);
             if (waiting != null) {
                 Message goal = waiting;
                 waiting = null;
@@ -63,6 +67,11 @@ public final class NavigatorModule extends RobotModule {
             }
             onGoal(m);
         });
+    }
+
+    /** Completes when the navigator has its first {@code robot_pose}: from then on a goal is planned at once. */
+    public CompletionStage<Void> located() {
+        return located;
     }
 
     private void onGoal(Message m) {

@@ -15,6 +15,7 @@ import java.util.Map;
 import java.util.Optional;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
+import java.util.concurrent.TimeoutException;
 import org.robograph.agent.app.Agent;
 import org.robograph.agent.app.CanNodes;
 import org.robograph.agent.app.ModuleContext;
@@ -127,6 +128,14 @@ public final class Demo {
                     + options.duration().map(d -> ", " + d + " simulated seconds").orElse(", until Ctrl-C"));
             wall.start();
             sim.start();
+            // a cold JVM at many times real time: no patrol before every robot knows where it is
+            for (var a : agents.entrySet()) {
+                try {
+                    a.getValue().located().toCompletableFuture().get(30, TimeUnit.SECONDS);
+                } catch (TimeoutException e) {
+                    throw new IllegalStateException(a.getKey() + " published no robot_pose within 30 s of wall time");
+                }
+            }
             fleet.run("demo", fleetNet.name(), scenario.name(), scenario.fleetArgs());
             long simStartWall = System.nanoTime();
             long nextStatus = System.nanoTime();

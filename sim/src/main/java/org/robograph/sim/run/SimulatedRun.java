@@ -83,6 +83,13 @@ public final class SimulatedRun {
              SimulatedSystem system = SimulatedSystem.start(options.world(), options.robot(), options.start(),
                      options.speed(), options.groundTruth(), nets, "127.0.0.1", broker.port(), Optional.empty())) {
             var dispatcher = system.agent().dispatcher();
+            try {
+                system.agent().located().toCompletableFuture().get((long) (options.wallTimeoutSeconds() * 1000), TimeUnit.MILLISECONDS);
+            } catch (TimeoutException e) {
+                return new Outcome(Optional.empty(), Optional.empty(),
+                        Optional.of("the robot published no robot_pose within " + options.wallTimeoutSeconds() + " s of wall time"),
+                        system.simulation().time());
+            }
             CompletableFuture<Outcome> done = new CompletableFuture<>();
             dispatcher.execute(() -> {
                 trace.ifPresent(w -> dispatcher.addListener(new TraceWriter(w, dispatcher)));

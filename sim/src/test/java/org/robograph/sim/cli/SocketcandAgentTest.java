@@ -56,6 +56,19 @@ class SocketcandAgentTest {
                         }
                     }
                     assertThat(x).isGreaterThanOrEqualTo(4.3);
+                    // stop and let the odometry catch up with the wheels before comparing with ground truth
+                    driver.publish("velocity_command", Map.of("v", 0.0, "w", 0.0));
+                    int settled = 0;
+                    end = System.nanoTime() + 8_000_000_000L;
+                    while (System.nanoTime() < end && settled < 5) {
+                        synchronized (this) {
+                            wait(100);
+                        }
+                        double latest = ((Number) poses.get(poses.size() - 1).data().get("x")).doubleValue();
+                        settled = latest == x ? settled + 1 : 0;
+                        x = latest;
+                    }
+                    assertThat(settled).as("odometry still changing after the stop").isEqualTo(5);
                     double trueX = simulated.simulation().call(s -> s.robot("r1").body().pose().x()).get(5, TimeUnit.SECONDS);
                     assertThat(trueX).isCloseTo(x, org.assertj.core.api.Assertions.within(0.1));
                 }

@@ -22,8 +22,8 @@ class SimulatedRunTest {
         SimulatedRun.Outcome out = SimulatedRun.run(SimulatedRun.Options.in(world).at(new Pose(4, 6, 0)).speed(8).wallTimeout(60),
                 library.find("GO_POINT").orElseThrow(), Map.of("x", 6.0, "y", 6.0), new LibraryNetSource(library),
                 Optional.of(trace));
+        assertThat(out.result()).as(out + "\n" + trace).contains("reached");
         assertThat(out.ok()).as(out.toString()).isTrue();
-        assertThat(out.result()).contains("reached");
         assertThat(trace.toString()).contains("\"started\"").contains("\"set_goal\"").contains("\"ended\"");
     }
 }

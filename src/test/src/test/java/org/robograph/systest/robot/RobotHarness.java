@@ -64,6 +64,7 @@ final class RobotHarness implements AutoCloseable {
                 client.subscribe(type, ROBOT + "/*", h::onMessage);
             }
             client.catalog().get(10, TimeUnit.SECONDS);
+            system.agent().located().toCompletableFuture().get(30, TimeUnit.SECONDS);
             return h;
         } catch (Exception | Error e) {
             if (client != null) {
