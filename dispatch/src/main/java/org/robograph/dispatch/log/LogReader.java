@@ -57,22 +57,20 @@ public final class LogReader {
     }
 
     public static Result read(Path file, Consumer<Entry> consumer) throws IOException {
-        try (Reader r = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
-            return read(r, file.toString(), consumer);
+        try (LogLines lines = new LogLines(Files.newInputStream(file))) {
+            Session s = new Session(file.toString(), consumer);
+            while (lines.next() && s.accept(lines.number(), lines.text(), lines.newline())) {
+                // accept says when to stop
+            }
+            return s.finish();
         }
     }
 
     public static Result read(Reader source, String name, Consumer<Entry> consumer) throws IOException {
         BufferedReader in = source instanceof BufferedReader b ? b : new BufferedReader(source);
-        Map<String, String> header = Map.of();
-        List<String> problems = new ArrayList<>();
-        Optional<String> truncated = Optional.empty();
-        long entries = 0;
+        Session s = new Session(name, consumer);
         int lineNo = 0;
         StringBuilder line = new StringBuilder();
-        String pendingBad = null;
-        int pendingBadLine = 0;
-        boolean first = true;
         while (true) {
             line.setLength(0);
             boolean newline = false;
@@ -88,9 +86,44 @@ public final class LogReader {
                 break;
             }
             lineNo++;
-            String text = line.toString().strip();
+            if (!s.accept(lineNo, line.toString().strip(), newline)) {
+                break;
+            }
+        }
+        return s.finish();
+    }
+
+    /**
+     * One line parsed: the writer's own one-line form ({@code <el a="v" .../>} or {@code <el ...>text</el>})
+     * by hand, anything else by StAX; an exception says why the line is not one element.
+     */
+    public static Entry parseLine(int lineNo, String text) throws XMLStreamException {
+        Entry fast = LineParser.parse(lineNo, text);
+        return fast != null ? fast : parseStax(lineNo, text);
+    }
+
+    /** What one read has seen so far: the header, problems, a pending bad line, the truncated tail. */
+    private static final class Session {
+        private final String name;
+        private final Consumer<Entry> consumer;
+        private Map<String, String> header = Map.of();
+        private final List<String> problems = new ArrayList<>();
+        private Optional<String> truncated = Optional.empty();
+        private long entries;
+        private String pendingBad;
+        private int pendingBadLine;
+        private boolean first = true;
+        private boolean failed;
+
+        Session(String name, Consumer<Entry> consumer) {
+            this.name = name;
+            this.consumer = consumer;
+        }
+
+        /** Takes one line (stripped); false when reading must stop. */
+        boolean accept(int lineNo, String text, boolean newline) {
             if (text.isEmpty()) {
-                continue;
+                return true;
             }
             if (first) {
                 first = false;
@@ -98,25 +131,26 @@ public final class LogReader {
                     header = parseHeader(text);
                 } catch (XMLStreamException | IllegalArgumentException e) {
                     problems.add(name + ":" + lineNo + ": not a dispatcher log header: " + e.getMessage());
-                    return new Result(Map.of(), 0, problems, Optional.empty());
+                    failed = true;
+                    return false;
                 }
-                continue;
+                return true;
             }
             Entry entry;
             try {
-                entry = parse(lineNo, text);
+                entry = parseLine(lineNo, text);
             } catch (XMLStreamException | IllegalArgumentException e) {
                 if (!newline) {
                     truncated = Optional.of(name + ":" + lineNo + ": truncated last line (" + text.length()
                             + " characters) skipped");
-                    break;
+                    return false;
                 }
                 if (pendingBad != null) {
                     problems.add(name + ":" + pendingBadLine + ": unreadable line: " + pendingBad);
                 }
                 pendingBad = e.getMessage();
                 pendingBadLine = lineNo;
-                continue;
+                return true;
             }
             if (pendingBad != null) {
                 if (entry.element().equals("reopened")) {
@@ -128,14 +162,21 @@ public final class LogReader {
             }
             entries++;
             consumer.accept(entry);
+            return true;
         }
-        if (pendingBad != null) {
-            problems.add(name + ":" + pendingBadLine + ": unreadable line: " + pendingBad);
+
+        Result finish() {
+            if (failed) {
+                return new Result(Map.of(), 0, problems, Optional.empty());
+            }
+            if (pendingBad != null) {
+                problems.add(name + ":" + pendingBadLine + ": unreadable line: " + pendingBad);
+            }
+            if (first) {
+                problems.add(name + ": empty file, no log header");
+            }
+            return new Result(header, entries, problems, truncated);
         }
-        if (first) {
-            problems.add(name + ": empty file, no log header");
-        }
-        return new Result(header, entries, problems, truncated);
     }
 
     private static Map<String, String> parseHeader(String text) throws XMLStreamException {
@@ -155,7 +196,7 @@ public final class LogReader {
         throw new IllegalArgumentException("no root element");
     }
 
-    private static Entry parse(int lineNo, String text) throws XMLStreamException {
+    static Entry parseStax(int lineNo, String text) throws XMLStreamException {
         XMLStreamReader x = XML.createXMLStreamReader(new StringReader(text));
         try {
             String element = null;

@@ -1,0 +1,219 @@
+package org.robograph.dispatch.log;
+
+import java.io.Closeable;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.charset.StandardCharsets;
+import java.util.Arrays;
+import java.util.Optional;
+
+/**
+ * Scans a {@code *.log.xml} line by line as bytes, without decoding: each line's byte offset in the
+ * file, its length, its number and whether it ended with a newline (a last line without one may be cut
+ * short by a crash). Attributes of the current line are found by bytes ({@link #attribute}), so an index
+ * over millions of lines decodes only what it needs; {@link #text()} decodes the whole line.
+ */
+public final class LogLines implements Closeable {
+    private final InputStream in;
+    private final byte[] buf = new byte[1 << 16];
+    private int pos;
+    private int lim;
+    private long bufStart;
+    private byte[] line = new byte[512];
+    private int length;
+    private long offset;
+    private int number;
+    private boolean newline;
+
+    public LogLines(InputStream in) {
+        this.in = in;
+    }
+
+    /** Moves to the next line; false at the end of the file. */
+    public boolean next() throws IOException {
+        offset = bufStart + pos;
+        length = 0;
+        newline = false;
+        while (true) {
+            if (pos == lim) {
+                bufStart += lim;
+                pos = 0;
+                lim = Math.max(0, in.read(buf));
+                if (lim == 0) {
+                    if (length > 0) {
+                        number++;
+                        return true;
+                    }
+                    return false;
+                }
+            }
+            int start = pos;
+            while (pos < lim && buf[pos] != '\n') {
+                pos++;
+            }
+            int n = pos - start;
+            if (length + n > line.length) {
+                line = Arrays.copyOf(line, Math.max(line.length * 2, length + n));
+            }
+            System.arraycopy(buf, start, line, length, n);
+            length += n;
+            if (pos < lim) {
+                pos++;
+                number++;
+                newline = true;
+                return true;
+            }
+        }
+    }
+
+    /** The byte offset of the current line in the file. */
+    public long offset() {
+        return offset;
+    }
+
+    /** The current line's length in bytes, without its newline. */
+    public int length() {
+        return length;
+    }
+
+    /** The current line's number, 1-based. */
+    public int number() {
+        return number;
+    }
+
+    /** Whether the current line ended with a newline (false only for a last line). */
+    public boolean newline() {
+        return newline;
+    }
+
+    /** The current line decoded, surrounding white space removed. */
+    public String text() {
+        return new String(line, 0, length, StandardCharsets.UTF_8).strip();
+    }
+
+    /** Whether the current line, trimmed, starts with {@code <} and ends with {@code >}: one whole element. */
+    public boolean looksComplete() {
+        int from = first();
+        int to = last();
+        return from < to && line[from] == '<' && line[to] == '>';
+    }
+
+    /** Whether the current line is blank. */
+    public boolean blank() {
+        return first() > last();
+    }
+
+    /** Whether the current line is an element named {@code element} ({@code <element} then a space, / or >). */
+    public boolean isElement(String element) {
+        int from = first();
+        int n = element.length();
+        if (from + n + 1 >= length || line[from] != '<') {
+            return false;
+        }
+        for (int i = 0; i < n; i++) {
+            if (line[from + 1 + i] != element.charAt(i)) {
+                return false;
+            }
+        }
+        byte after = line[from + 1 + n];
+        return after == ' ' || after == '/' || after == '>';
+    }
+
+    /**
+     * The value of attribute {@code name} of the current line, unescaped, found by bytes: the writer
+     * escapes every {@code "} inside values, so the first {@code  name="} is the attribute.
+     */
+    public Optional<String> attribute(String name) {
+        int at = find(name);
+        if (at < 0) {
+            return Optional.empty();
+        }
+        int end = at;
+        while (end < length && line[end] != '"') {
+            end++;
+        }
+        if (end == length) {
+            return Optional.empty();
+        }
+        String raw = new String(line, at, end - at, StandardCharsets.UTF_8);
+        return Optional.of(Optional.ofNullable(LineParser.unescape(raw)).orElse(raw));
+    }
+
+    /** The value of a numeric attribute (plain decimal, as the writer writes {@code time}); NaN when absent. */
+    public double number(String name) {
+        int at = find(name);
+        if (at < 0) {
+            return Double.NaN;
+        }
+        long whole = 0;
+        int i = at;
+        boolean negative = i < length && line[i] == '-';
+        if (negative) {
+            i++;
+        }
+        int digits = 0;
+        while (i < length && line[i] >= '0' && line[i] <= '9' && digits < 17) {
+            whole = whole * 10 + (line[i++] - '0');
+            digits++;
+        }
+        double value = whole;
+        if (i < length && line[i] == '.') {
+            i++;
+            long frac = 0;
+            long scale = 1;
+            while (i < length && line[i] >= '0' && line[i] <= '9' && scale < 1_000_000_000_000L) {
+                frac = frac * 10 + (line[i++] - '0');
+                scale *= 10;
+            }
+            value += (double) frac / scale;
+        }
+        if (i >= length || line[i] != '"' || digits == 0) {
+            return attribute(name).map(Double::parseDouble).orElse(Double.NaN);
+        }
+        return negative ? -value : value;
+    }
+
+    /** The index just after {@code  name="} in the current line, or -1. */
+    private int find(String name) {
+        int n = name.length();
+        int limit = length - n - 2;
+        outer:
+        for (int i = 0; i < limit; i++) {
+            if (line[i] != ' ' || line[i + n + 1] != '=' || line[i + n + 2] != '"') {
+                continue;
+            }
+            for (int k = 0; k < n; k++) {
+                if (line[i + 1 + k] != name.charAt(k)) {
+                    continue outer;
+                }
+            }
+            return i + n + 3;
+        }
+        return -1;
+    }
+
+    private int first() {
+        int i = 0;
+        while (i < length && isSpace(line[i])) {
+            i++;
+        }
+        return i;
+    }
+
+    private int last() {
+        int i = length - 1;
+        while (i >= 0 && isSpace(line[i])) {
+            i--;
+        }
+        return i;
+    }
+
+    private static boolean isSpace(byte b) {
+        return b == ' ' || b == '\t' || b == '\r';
+    }
+
+    @Override
+    public void close() throws IOException {
+        in.close();
+    }
+}
