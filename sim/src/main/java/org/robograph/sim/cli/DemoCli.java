@@ -14,6 +14,7 @@ import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 import org.robograph.sim.demo.Demo;
+import org.robograph.sim.demo.SurveillanceScenario;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -54,6 +55,10 @@ public final class DemoCli implements Callable<Integer> {
     @Option(names = "--kill", paramLabel = "ROBOT@SECONDS", description = "kill ROBOT's agent at that simulated time (repeatable), e.g. r3@40")
     List<String> kill = new ArrayList<>();
 
+    @Option(names = "--lost-after", defaultValue = "" + SurveillanceScenario.LOST_AFTER, paramLabel = "SECONDS",
+            description = "simulated seconds without a robot's heartbeat before the fleet gives its route to the nearest robot (default ${DEFAULT-VALUE})")
+    double lostAfter;
+
     @Option(names = "--status-every", defaultValue = "3", paramLabel = "SECONDS", description = "wall seconds between status lines (default ${DEFAULT-VALUE})")
     double statusEvery;
 
@@ -73,9 +78,9 @@ public final class DemoCli implements Callable<Integer> {
     @Override
     public Integer call() throws Exception {
         int n = robots != null ? robots : scenario.equals("tour") ? 1 : 3;
-        if (n < 1 || speed <= 0 || (duration != null && duration <= 0) || statusEvery <= 0) {
+        if (n < 1 || speed <= 0 || (duration != null && duration <= 0) || statusEvery <= 0 || lostAfter <= 0) {
             throw new CommandLine.ParameterException(new CommandLine(this),
-                    "--robots must be at least 1, --speed, --duration and --status-every positive");
+                    "--robots must be at least 1, --speed, --duration, --status-every and --lost-after positive");
         }
         if (!scenario.equals("surveillance") && !scenario.equals("tour")) {
             throw new CommandLine.ParameterException(new CommandLine(this), "--scenario: surveillance or tour, not '" + scenario + "'");
@@ -101,7 +106,7 @@ public final class DemoCli implements Callable<Integer> {
         }
         try {
             Map<String, Object> s = new Demo(new Demo.Options(n, scenario, speed, Optional.ofNullable(duration), headless,
-                    port, httpPort, statusEvery, kills()), out).run(stopSignal);
+                    port, httpPort, statusEvery, kills(), lostAfter), out).run(stopSignal);
             if (summary != null) {
                 new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT).writeValue(summary.toFile(), s);
                 out.println("summary written to " + summary);

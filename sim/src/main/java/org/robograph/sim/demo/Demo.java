@@ -48,7 +48,8 @@ public final class Demo {
 
     /** What to run. {@code duration}: simulated seconds (empty: until stopped). {@code httpPort} 0: any free port. */
     public record Options(int robots, String scenario, double speed, Optional<Double> duration, boolean headless,
-                          int brokerPort, int httpPort, double statusEverySeconds, Map<String, Double> kills) {
+                          int brokerPort, int httpPort, double statusEverySeconds, Map<String, Double> kills,
+                          double lostAfter) {
         public Options {
             kills = Map.copyOf(kills);
         }
@@ -66,7 +67,8 @@ public final class Demo {
     public Map<String, Object> run(CountDownLatch stop) throws Exception {
         long wallStart = System.nanoTime();
         Scenario scenario = switch (options.scenario()) {
-            case "surveillance" -> SurveillanceScenario.of(SimulatorSupportProvider.world("office"), options.robots());
+            case "surveillance" -> SurveillanceScenario.of(SimulatorSupportProvider.world("office"), options.robots(),
+                    options.lostAfter());
             case "tour" -> TourScenario.of(SimulatorSupportProvider.world("exhibition"), options.robots());
             default -> throw new IllegalArgumentException("unknown scenario '" + options.scenario() + "' (surveillance | tour)");
         };
@@ -260,8 +262,13 @@ public final class Demo {
         List<Map<String, Object>> alarms = (List<Map<String, Object>>) s.get("alarms");
         out.println("  alarms: " + alarms.size());
         for (Map<String, Object> a : alarms) {
+            String queued = Boolean.TRUE.equals(a.get("queued"))
+                    ? (a.get("abandonedBy") != null ? " (" + a.get("abandonedBy") + " was lost on the way: queued again)"
+                    : " (no robot idle: queued)") + (a.get("assigned") != null ? " until t=" + a.get("assignedAt") : " and still waiting")
+                    : "";
+            String dropped = Boolean.TRUE.equals(a.get("dropped")) ? " DROPPED (queue full)" : "";
             out.println("    at t=" + a.get("at") + " (" + a.get("x") + ", " + a.get("y") + ") seen by " + a.get("seenBy")
-                    + ": sent " + a.get("assigned") + " (nearest idle: " + a.get("nearestIdle") + "), arrived t="
+                    + dropped + queued + ": sent " + a.get("assigned") + " (nearest idle: " + a.get("nearestIdle") + "), arrived t="
                     + a.get("arrivedAt") + ", done t=" + a.get("doneAt") + ", response " + a.get("responseSeconds") + " s");
         }
         List<Map<String, Object>> pre = (List<Map<String, Object>>) s.get("preemptions");
@@ -272,7 +279,9 @@ public final class Demo {
         }
         for (Map<String, Object> l : (List<Map<String, Object>>) s.get("lost")) {
             out.println("  lost: " + l.get("robot") + " killed t=" + l.get("killedAt") + ", noticed t=" + l.get("noticedAt")
-                    + ", route taken over by " + l.get("takenOverBy"));
+                    + ", route taken over by " + l.get("takenOverBy") + " (nearest remaining: " + l.get("nearestRemaining") + ")"
+                    + (l.get("backAt") != null ? ", back t=" + l.get("backAt") + (l.get("routeGivenBackBy") != null
+                    ? ", route given back by " + l.get("routeGivenBackBy") : "") : ""));
         }
         for (Object e : (List<?>) s.get("errors")) {
             out.println("  error: " + e);

@@ -8,13 +8,17 @@ import java.util.Map;
 import java.util.Optional;
 import java.util.concurrent.TimeUnit;
 import java.util.function.DoubleSupplier;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 import org.robograph.jipc.client.JipcClient;
 
 /**
  * What the demo shows: a JIPC client ({@code fleet/monitor}) following every dispatcher's
  * {@code Petri_Net_Status}, each robot's {@code ground_truth} (10 Hz, lighter than {@code robot_pose}) and {@code battery}, the {@code intrusion_alarm}s
  * and {@code investigation_done}s. From them it keeps one status line per robot and the run's summary
- * (points visited, alarms with the robot sent and the nearest idle one, response times, preemptions).
+ * (points visited, alarms with the robot sent and the nearest idle one, queued alarms, response times,
+ * preemptions, lost robots with who took their route over and whether they came back); what the fleet net
+ * decided it reads from the fired transitions of {@code fleet/dispatch} (SurveillanceNet's names).
  * Times are simulated seconds. Thread-safe: handlers and readers synchronise on this object.
  */
 public final class FleetMonitor implements AutoCloseable {
@@ -29,7 +33,14 @@ public final class FleetMonitor implements AutoCloseable {
     private final List<Map<String, Object>> preemptions = new ArrayList<>();
     private final List<String> errors = new ArrayList<>();
     private volatile boolean fleetEnded;
-    private final Map<String, Map<String, Object>> lost = new LinkedHashMap<>();
+    /** Every loss of a robot, in order; {@code openLosses}: the current one per robot, until it is back. */
+    private final List<Map<String, Object>> lost = new ArrayList<>();
+    private final Map<String, Map<String, Object>> openLosses = new LinkedHashMap<>();
+    private final java.util.Set<String> gone = new java.util.HashSet<>();
+    private static final Pattern ALARM_TAKEN = Pattern.compile("(alarm|serve)_(.+)");
+    private static final Pattern GONE = Pattern.compile("gone_(?:idle|investigating|docking)_(.+)");
+    private static final Pattern ADOPTED = Pattern.compile("adopt_(.+)_by_(.+)");
+    private static final Pattern BACK = Pattern.compile("back_(.+?)(?:_from_(.+))?");
 
     private static final class RobotState {
         double x = Double.NaN;
@@ -102,14 +113,13 @@ public final class FleetMonitor implements AutoCloseable {
             errors.add(d.get("dispatcher") + ": " + id + " (" + net + ") ended with error: " + d.get("error"));
         }
         if (s == null) {
-            if ("fleet/dispatch".equals(d.get("dispatcher")) && "ended".equals(kind)) {
-                fleetEnded = true;
-            }
-            String tr = String.valueOf(d.get("transition"));
-            if ("fleet/dispatch".equals(d.get("dispatcher")) && "fired".equals(kind) && tr.startsWith("gone_")) {
-                String r = tr.substring("gone_".length());
-                Map<String, Object> l = lost.computeIfAbsent(r, k -> lostEntry(k, null));
-                l.put("noticedAt", round(now.getAsDouble()));
+            if ("fleet/dispatch".equals(d.get("dispatcher"))) {
+                if ("ended".equals(kind)) {
+                    fleetEnded = true;
+                }
+                if ("fired".equals(kind)) {
+                    fleetFired(String.valueOf(d.get("transition")));
+                }
             }
             return;
         }
@@ -144,9 +154,6 @@ public final class FleetMonitor implements AutoCloseable {
             p.put("resumedAt", null);
             preemptions.add(p);
         }
-        if ("started".equals(kind) && id.startsWith("takeover_")) {
-            lost.computeIfAbsent(id.substring("takeover_".length()), k -> lostEntry(k, null)).put("takenOverBy", robot);
-        }
         if ("started".equals(kind) && (id.startsWith("dock_") || id.startsWith("investigate_") || id.startsWith("takeover_"))) {
             for (Map<String, Object> p : preemptions) {
                 if (p.get("robot").equals(robot) && p.get("by") == null) {
@@ -155,8 +162,7 @@ public final class FleetMonitor implements AutoCloseable {
             }
             if (id.startsWith("investigate_")) {
                 for (Map<String, Object> a : alarms) {
-                    if (a.get("assigned") == null) {
-                        a.put("assigned", robot);
+                    if (robot.equals(a.get("assigned")) && a.get("startedAt") == null) {
                         a.put("startedAt", round(t));
                         break;
                     }
@@ -180,6 +186,86 @@ public final class FleetMonitor implements AutoCloseable {
         }
     }
 
+    /** What a fired transition of SURVEILLANCE (its generated names) says about alarms and lost robots. */
+    private void fleetFired(String transition) {
+        double t = now.getAsDouble();
+        Matcher taken = ALARM_TAKEN.matcher(transition);
+        Matcher goneM = GONE.matcher(transition);
+        Matcher adopted = ADOPTED.matcher(transition);
+        Matcher back = BACK.matcher(transition);
+        if (taken.matches()) {
+            boolean fromQueue = taken.group(1).equals("serve");
+            firstAlarm(a -> a.get("assigned") == null && !Boolean.TRUE.equals(a.get("dropped"))
+                    && fromQueue == Boolean.TRUE.equals(a.get("queued"))).ifPresent(a -> {
+                        a.put("assigned", taken.group(2));
+                        a.put("assignedAt", round(t));
+                        if (fromQueue) {
+                            a.put("queuedSeconds", round(t - (Double) a.get("at")));
+                        }
+                    });
+        } else if (transition.equals("queue_alarm") || transition.equals("drop_alarm")) {
+            firstAlarm(a -> a.get("assigned") == null && !Boolean.TRUE.equals(a.get("queued"))
+                    && !Boolean.TRUE.equals(a.get("dropped")))
+                    .ifPresent(a -> a.put(transition.equals("queue_alarm") ? "queued" : "dropped", true));
+        } else if (goneM.matches()) {
+            String r = goneM.group(1);
+            gone.add(r);
+            Map<String, Object> l = openLoss(r);
+            l.put("noticedAt", round(t));
+            l.put("nearestRemaining", nearestTo(r));
+            if (transition.startsWith("gone_investigating_")) {
+                // SURVEILLANCE queues the alarm again for another robot
+                firstAlarm(a -> r.equals(a.get("assigned")) && a.get("doneAt") == null).ifPresent(a -> {
+                    a.put("abandonedBy", r);
+                    a.put("assigned", null);
+                    a.put("queued", true);
+                });
+            }
+        } else if (adopted.matches()) {
+            Map<String, Object> l = openLoss(adopted.group(1));
+            l.put("takenOverBy", adopted.group(2));
+            l.put("takenOverAt", round(t));
+        } else if (back.matches()) {
+            gone.remove(back.group(1));
+            Map<String, Object> l = openLoss(back.group(1));
+            l.put("backAt", round(t));
+            l.put("routeGivenBackBy", back.group(2));
+            openLosses.remove(back.group(1));
+        }
+    }
+
+    private Optional<Map<String, Object>> firstAlarm(java.util.function.Predicate<Map<String, Object>> which) {
+        return alarms.stream().filter(which).findFirst();
+    }
+
+    private Map<String, Object> openLoss(String robot) {
+        return openLosses.computeIfAbsent(robot, k -> {
+            Map<String, Object> l = lostEntry(k);
+            lost.add(l);
+            return l;
+        });
+    }
+
+    /** The robot, not lost, whose latest pose is nearest to {@code robot}'s (null when none has a pose). */
+    private String nearestTo(String robot) {
+        RobotState lostOne = robots.get(robot);
+        String nearest = null;
+        double best = Double.MAX_VALUE;
+        for (Map.Entry<String, RobotState> e : robots.entrySet()) {
+            RobotState s = e.getValue();
+            if (e.getKey().equals(robot) || gone.contains(e.getKey()) || Double.isNaN(s.x) || lostOne == null
+                    || Double.isNaN(lostOne.x)) {
+                continue;
+            }
+            double dist = Math.hypot(s.x - lostOne.x, s.y - lostOne.y);
+            if (dist < best) {
+                best = dist;
+                nearest = e.getKey();
+            }
+        }
+        return nearest;
+    }
+
     private synchronized void alarm(Map<String, Object> d) {
         double x = num(d.get("x"));
         double y = num(d.get("y"));
@@ -197,7 +283,8 @@ public final class FleetMonitor implements AutoCloseable {
                 continue;
             }
             double dist = Math.hypot(s.x - x, s.y - y);
-            boolean idle = s.instances.values().stream().noneMatch(i -> "DOCK".equals(i[0]) || "INVESTIGATE".equals(i[0]));
+            boolean idle = !gone.contains(e.getKey())
+                    && s.instances.values().stream().noneMatch(i -> "DOCK".equals(i[0]) || "INVESTIGATE".equals(i[0]));
             distances.put(e.getKey(), Map.of("distance", round(dist), "idle", idle));
             if (idle && dist < best) {
                 best = dist;
@@ -207,6 +294,7 @@ public final class FleetMonitor implements AutoCloseable {
         a.put("robots", distances);
         a.put("nearestIdle", nearest);
         a.put("assigned", null);
+        a.put("queued", false);
         alarms.add(a);
     }
 
@@ -224,15 +312,19 @@ public final class FleetMonitor implements AutoCloseable {
 
     /** The demo killed {@code robot}'s agent at simulated time {@code t}. */
     public synchronized void killed(String robot, double t) {
-        lost.computeIfAbsent(robot, k -> lostEntry(k, null)).put("killedAt", round(t));
+        openLoss(robot).put("killedAt", round(t));
     }
 
-    private static Map<String, Object> lostEntry(String robot, Double killedAt) {
+    private static Map<String, Object> lostEntry(String robot) {
         Map<String, Object> l = new LinkedHashMap<>();
         l.put("robot", robot);
-        l.put("killedAt", killedAt);
+        l.put("killedAt", null);
         l.put("noticedAt", null);
+        l.put("nearestRemaining", null);
         l.put("takenOverBy", null);
+        l.put("takenOverAt", null);
+        l.put("backAt", null);
+        l.put("routeGivenBackBy", null);
         return l;
     }
 
@@ -283,7 +375,7 @@ public final class FleetMonitor implements AutoCloseable {
         out.put("robots", rs);
         out.put("alarms", alarms.stream().map(LinkedHashMap::new).toList());
         out.put("preemptions", preemptions.stream().map(LinkedHashMap::new).toList());
-        out.put("lost", lost.values().stream().map(LinkedHashMap::new).toList());
+        out.put("lost", lost.stream().map(LinkedHashMap::new).toList());
         out.put("errors", List.copyOf(errors));
         return out;
     }

@@ -21,11 +21,14 @@ import org.robograph.sim.world.World;
  * at minute 2, too late for a short demo). The first robot has a "weak battery": its docking threshold
  * ({@link #WEAK_DOCK_BELOW} %) is above the simulated battery's starting charge (90 %, and the simulator
  * has no seam to start lower), so it is sent to DOCK as soon as its patrol starts, charges to
- * {@link #WEAK_CHARGE_TO} % and resumes; the others dock below {@link #DOCK_BELOW} %.
+ * {@link #WEAK_CHARGE_TO} % and resumes; the others dock below {@link #DOCK_BELOW} %. A robot silent for
+ * {@code lostAfter} seconds is lost: its route goes to the nearest robot ({@code takeover.LOST.HEIR} is the heir's
+ * route followed by the lost one's) and comes back when it is heard again.
  */
 public record SurveillanceScenario(World world, List<String> robots, Map<String, Pose> starts,
                                    Map<String, List<NamedPoint>> routes, NamedPoint dock,
-                                   Map<String, Double> dockBelow, Map<String, Double> chargeTo, double minChargeSeconds)
+                                   Map<String, Double> dockBelow, Map<String, Double> chargeTo, double minChargeSeconds,
+                                   double lostAfter)
         implements Scenario {
     public static final double INTRUDER_AT = 10;
     /**
@@ -40,6 +43,11 @@ public record SurveillanceScenario(World world, List<String> robots, Map<String,
     public static final double CHARGE_TO = 80;
 
     public static SurveillanceScenario of(World world, int robotCount) {
+        return of(world, robotCount, LOST_AFTER);
+    }
+
+    /** With {@code lostAfter} simulated seconds of silence before a robot is lost (instead of {@link #LOST_AFTER}). */
+    public static SurveillanceScenario of(World world, int robotCount, double lostAfter) {
         List<NamedPoint> patrol = new ArrayList<>(world.points(NamedPoint.Kind.PATROL));
         if (patrol.size() < robotCount) {
             throw new IllegalArgumentException("world '" + world.name() + "' has " + patrol.size()
@@ -69,7 +77,7 @@ public record SurveillanceScenario(World world, List<String> robots, Map<String,
             chargeTo.put(r, i == 0 ? WEAK_CHARGE_TO : CHARGE_TO);
         }
         return new SurveillanceScenario(withEarlyIntruders(world), List.copyOf(robots), starts, routes, dock, dockBelow,
-                chargeTo, 10);
+                chargeTo, 10, lostAfter);
     }
 
     @Override
@@ -84,17 +92,21 @@ public record SurveillanceScenario(World world, List<String> robots, Map<String,
         args.put("dock_below", new LinkedHashMap<>(dockBelow));
         args.put("charge_to", new LinkedHashMap<>(chargeTo));
         args.put("min_charge_seconds", minChargeSeconds);
+        // takeover.LOST.HEIR: the heir's route followed by the lost robot's (SURVEILLANCE picks the heir)
         Map<String, Object> takeover = new LinkedHashMap<>();
-        for (int i = 0; i < robots.size(); i++) {
-            String heir = robots.get((i + 1) % robots.size());
-            if (!heir.equals(robots.get(i))) {
-                List<Object> both = new ArrayList<>(((List<?>) r.get(heir)));
-                both.addAll((List<?>) r.get(robots.get(i)));
-                takeover.put(robots.get(i), both);
+        for (String lost : robots) {
+            Map<String, Object> byHeir = new LinkedHashMap<>();
+            for (String heir : robots) {
+                if (!heir.equals(lost)) {
+                    List<Object> both = new ArrayList<>((List<?>) r.get(heir));
+                    both.addAll((List<?>) r.get(lost));
+                    byHeir.put(heir, both);
+                }
             }
+            takeover.put(lost, byHeir);
         }
         args.put("takeover", takeover);
-        args.put("lost_after", LOST_AFTER);
+        args.put("lost_after", lostAfter);
         return args;
     }
 

@@ -26,6 +26,18 @@ class ScenarioTest {
     }
 
     @Test
+    void surveillanceOffersEveryHeirTheLostRobotsRouteAfterItsOwn() throws Exception {
+        SurveillanceScenario s = SurveillanceScenario.of(SimulatorSupportProvider.world("office"), 3, 12);
+        Map<?, ?> routes = (Map<?, ?>) s.fleetArgs().get("routes");
+        Map<?, ?> takeover = (Map<?, ?>) s.fleetArgs().get("takeover");
+        List<Object> expected = new java.util.ArrayList<>((List<?>) routes.get("r2"));
+        expected.addAll((List<?>) routes.get("r3"));
+        assertThat(((Map<?, ?>) takeover.get("r3")).keySet()).hasToString("[r1, r2]");
+        assertThat(((Map<?, ?>) takeover.get("r3")).get("r2")).isEqualTo(expected);
+        assertThat(s.fleetArgs().get("lost_after")).isEqualTo(12.0);
+    }
+
+    @Test
     void surveillanceBringsTheIntruderForward() throws Exception {
         World office = SimulatorSupportProvider.world("office");
         ScriptedActor intruder = SurveillanceScenario.of(office, 3).world().actors().stream()

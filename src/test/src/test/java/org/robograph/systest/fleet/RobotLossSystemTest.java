@@ -20,7 +20,10 @@ import org.robograph.sim.cli.DemoCli;
 import org.robograph.sim.demo.SurveillanceScenario;
 import picocli.CommandLine;
 
-/** {@code demo --kill r3@30}: the fleet notices the silent robot within its timeout and gives its route to r1; the rest goes on. */
+/**
+ * {@code demo --kill r3@30}: the fleet notices the silent robot within its timeout and gives its route to the
+ * nearest remaining robot (r2, patrolling the middle of the office); the rest goes on.
+ */
 @Tag("socket")
 class RobotLossSystemTest {
 
@@ -43,7 +46,7 @@ class RobotLossSystemTest {
         assertThat(r3.get("robot")).isEqualTo("r3");
         assertThat(((Number) r3.get("noticedAt")).doubleValue() - ((Number) r3.get("killedAt")).doubleValue()).as(output)
                 .isBetween(SurveillanceScenario.LOST_AFTER - 2, SurveillanceScenario.LOST_AFTER + 5);
-        assertThat(r3.get("takenOverBy")).as(output).isEqualTo("r1");
+        assertThat(r3.get("takenOverBy")).as(output).isEqualTo(r3.get("nearestRemaining")).isNotNull();
         Map<String, Object> r2 = ((List<Map<String, Object>>) summary.get("robots")).get(1);
         assertThat((Integer) r2.get("pointsVisited")).as(output).isPositive();
     }
