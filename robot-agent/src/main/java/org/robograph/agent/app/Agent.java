@@ -22,7 +22,6 @@ import org.robograph.agent.nav.PathFollower;
 import org.robograph.agent.nav.RobotMap;
 import org.robograph.agent.nav.RobotPose;
 import org.robograph.dispatch.Dispatcher;
-import org.robograph.dispatch.DispatcherThread;
 import org.robograph.dispatch.NetSource;
 import org.robograph.dispatch.bus.JipcBus;
 import org.robograph.dispatch.engine.Scheduler;
@@ -31,7 +30,9 @@ import org.robograph.jipc.client.JipcClient;
 /**
  * One robot's agent: hardware servers on the CAN bus, control modules and the robot's dispatcher
  * ({@code robot/dispatch}), every one a separate JIPC client. {@link #start(Config)} returns once every
- * module is connected, has defined its types and subscribed.
+ * module is connected, has defined its types and subscribed. The modules and the dispatcher's loop run
+ * on lanes of the context's {@link AgentThreads}; the dispatcher's client keeps a handler thread of its
+ * own, because the dispatcher answers snapshot queries by waiting for its loop.
  */
 public final class Agent implements AutoCloseable {
 
@@ -40,12 +41,15 @@ public final class Agent implements AutoCloseable {
                          boolean groundTruth, NetSource nets) {
     }
 
+    /** Robots of one process usually share their map: rasterise it once. */
+    private static final OccupancyGrid.Cache GRIDS = new OccupancyGrid.Cache(4);
+
     private final List<RobotModule> modules;
     private final JipcClient dispatchClient;
-    private final DispatcherThread loop;
+    private final AgentThreads.Lane loop;
     private final Dispatcher dispatcher;
 
-    private Agent(List<RobotModule> modules, JipcClient dispatchClient, DispatcherThread loop, Dispatcher dispatcher) {
+    private Agent(List<RobotModule> modules, JipcClient dispatchClient, AgentThreads.Lane loop, Dispatcher dispatcher) {
         this.modules = modules;
         this.dispatchClient = dispatchClient;
         this.loop = loop;
@@ -56,14 +60,14 @@ public final class Agent implements AutoCloseable {
         ModuleContext ctx = c.context();
         List<RobotModule> modules = new ArrayList<>();
         JipcClient dc = null;
-        DispatcherThread loop = null;
+        AgentThreads.Lane loop = null;
         try {
             modules.add(new BaseServer(ctx, c.can().open(ctx.clientName("base")), c.geometry()));
             modules.add(new SonarServer(ctx, c.can().open(ctx.clientName("sonar")), c.geometry()));
             modules.add(new HeadServer(ctx, c.can().open(ctx.clientName("head"))));
             modules.add(new BatteryServer(ctx, c.can().open(ctx.clientName("battery"))));
             modules.add(new LocalizeModule(ctx, c.start(), c.groundTruth(), 0.02, Math.toRadians(1), 7));
-            OccupancyGrid grid = OccupancyGrid.of(c.map(), 0.05, c.geometry().radius() + 0.03);
+            OccupancyGrid grid = GRIDS.of(c.map(), 0.05, c.geometry().radius() + 0.03);
             modules.add(new NavigatorModule(ctx, new AStarPlanner(grid)));
             modules.add(new FollowPathModule(ctx, c.geometry(), PathFollower.Tuning.DEFAULT));
             modules.add(new SpeechModule(ctx));
@@ -86,8 +90,8 @@ public final class Agent implements AutoCloseable {
                     {Dispatcher.SNAPSHOT, "Query a dispatcher's state: loaded nets, instances, markings, queues."}}) {
                 dc.define(t[0], null, false, t[1]);
             }
-            loop = new DispatcherThread(name);
-            DispatcherThread l = loop;
+            loop = ctx.threads().lane(name);
+            AgentThreads.Lane l = loop;
             RobotTime time = ctx.time();
             Scheduler scheduler = (delayNanos, task) -> {
                 RobotTime.Cancellable t = time.schedule(Duration.ofNanos(Math.max(0, delayNanos)), () -> l.execute(task));

@@ -5,9 +5,10 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.ExecutionException;
 import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.function.Consumer;
 import org.robograph.jipc.client.JipcClient;
 import org.robograph.jipc.client.Message;
@@ -18,27 +19,23 @@ import org.slf4j.LoggerFactory;
 /**
  * One functional module of a robot: its own JIPC client named {@code robot/module}, the message types
  * it publishes defined with schemas and docs, subscriptions restricted to its own robot's senders, and
- * timers on the robot's time. Everything a module does runs on its own single thread (message handlers,
- * timers, CAN frames handed over with {@link #execute(Runnable)}), so module state needs no locks.
+ * timers on the robot's time. Everything a module does runs on its own serial lane of the agent's
+ * workers ({@link AgentThreads.Lane}: message handlers, timers, CAN frames handed over with
+ * {@link #execute(Runnable)}, one task at a time and in order), so module state needs no locks.
  */
 public abstract class RobotModule implements AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(RobotModule.class);
 
     protected final ModuleContext context;
     private final String module;
-    private final ExecutorService thread;
+    private final AgentThreads.Lane lane;
     private JipcClient client;
     private volatile boolean closed;
 
     protected RobotModule(ModuleContext context, String module) {
         this.context = context;
         this.module = module;
-        String name = context.clientName(module);
-        this.thread = Executors.newSingleThreadExecutor(r -> {
-            Thread t = new Thread(r, "module-" + name.replace('/', '-'));
-            t.setDaemon(true);
-            return t;
-        });
+        this.lane = context.threads().lane(context.clientName(module));
     }
 
     /** The client name, {@code robot/module}. */
@@ -49,14 +46,14 @@ public abstract class RobotModule implements AutoCloseable {
     /** Connects, defines the module's types, subscribes, starts its timers; returns once the broker has seen all of it. */
     public final void start() throws Exception {
         client = JipcClient.builder().address(context.brokerHost(), context.brokerPort()).name(name())
-                .token(context.token().orElse(null)).handlerExecutor(thread).build();
+                .token(context.token().orElse(null)).handlerExecutor(lane).build();
         client.connect().get(15, TimeUnit.SECONDS);
-        CompletableFutureBarrier.await(thread, this::onStart);
+        awaitOnLane(this::onStart);
         // the catalog answer comes after every frame sent before it on this connection: a barrier
         client.catalog().get(15, TimeUnit.SECONDS);
     }
 
-    /** Defines types, subscribes and starts timers; runs on the module's thread. */
+    /** Defines types, subscribes and starts timers; runs on the module's lane. */
     protected abstract void onStart() throws Exception;
 
     /** Declares a published type: field types ({@code number}, {@code boolean}, {@code list}, ...), required fields. */
@@ -85,10 +82,10 @@ public abstract class RobotModule implements AutoCloseable {
         }
     }
 
-    /** Runs {@code task} on the module's thread. */
+    /** Runs {@code task} on the module's lane. */
     protected final void execute(Runnable task) {
         if (!closed) {
-            thread.execute(() -> {
+            lane.execute(() -> {
                 try {
                     task.run();
                 } catch (RuntimeException e) {
@@ -98,12 +95,25 @@ public abstract class RobotModule implements AutoCloseable {
         }
     }
 
-    /** Runs {@code task} on the module's thread every {@code period} of robot time. */
+    /**
+     * Runs {@code task} on the module's lane every {@code period} of robot time. A tick that comes while
+     * the previous one still waits for the lane is skipped: a late control loop runs once on fresh
+     * data rather than several times in a row on the same data.
+     */
     protected final RobotTime.Cancellable every(Duration period, Runnable task) {
-        return context.time().every(period, () -> execute(task));
+        AtomicBoolean pending = new AtomicBoolean();
+        Runnable tick = () -> {
+            pending.set(false);
+            task.run();
+        };
+        return context.time().every(period, () -> {
+            if (pending.compareAndSet(false, true)) {
+                execute(tick);
+            }
+        });
     }
 
-    /** Runs {@code task} on the module's thread once after {@code delay} of robot time. */
+    /** Runs {@code task} on the module's lane once after {@code delay} of robot time. */
     protected final RobotTime.Cancellable after(Duration delay, Runnable task) {
         return context.time().schedule(delay, () -> execute(task));
     }
@@ -133,7 +143,7 @@ public abstract class RobotModule implements AutoCloseable {
             if (client != null) {
                 client.close();
             }
-            thread.shutdown();
+            lane.close();
         }
     }
 
@@ -146,25 +156,29 @@ public abstract class RobotModule implements AutoCloseable {
         return data.get(field) instanceof String s ? Optional.of(s) : Optional.empty();
     }
 
-    /** Runs a task on an executor and waits for it, rethrowing what it threw. */
-    private static final class CompletableFutureBarrier {
-        interface Task {
-            void run() throws Exception;
-        }
+    /** Something to run on the lane that may throw. */
+    private interface Task {
+        void run() throws Exception;
+    }
 
-        static void await(ExecutorService on, Task task) throws Exception {
-            var f = on.submit(() -> {
-                task.run();
-                return null;
-            });
+    /** Runs {@code task} on the module's lane and waits for it, rethrowing what it threw. */
+    private void awaitOnLane(Task task) throws Exception {
+        CompletableFuture<Void> f = new CompletableFuture<>();
+        lane.execute(() -> {
             try {
-                f.get(15, TimeUnit.SECONDS);
-            } catch (java.util.concurrent.ExecutionException e) {
-                if (e.getCause() instanceof Exception ex) {
-                    throw ex;
-                }
-                throw e;
+                task.run();
+                f.complete(null);
+            } catch (Exception | Error e) {
+                f.completeExceptionally(e);
             }
+        });
+        try {
+            f.get(15, TimeUnit.SECONDS);
+        } catch (ExecutionException e) {
+            if (e.getCause() instanceof Exception ex) {
+                throw ex;
+            }
+            throw e;
         }
     }
 }

@@ -6,6 +6,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import org.robograph.agent.app.ModuleContext;
+import org.robograph.agent.app.RateGate;
 import org.robograph.agent.app.RobotModule;
 import org.robograph.agent.app.RobotTime;
 import org.robograph.agent.can.CanBus;
@@ -18,8 +19,9 @@ import org.robograph.agent.can.device.HeartbeatMonitor;
 
 /**
  * The base server ({@code robot/base}): {@code velocity_command{v,w}} in becomes wheel set-point frames
- * (repeated at 10 Hz for up to 0.5 s after the last command, then a stop); encoder frames become
- * {@code odometry{x,y,theta,v,w}}; motor status and bumpers are published on change. It supervises the
+ * (repeated at 10 Hz for up to 0.5 s after the last command, then a stop); encoder frames (50 Hz) become
+ * {@code odometry{x,y,theta,v,w}} at 20 Hz while the wheels turn and 4 Hz while they stand; motor status
+ * and bumpers are published on change. It supervises the
  * heartbeat of every device node and publishes {@code hardware_fault{node,reason}} for a node silent longer
  * than its timeout, {@code hardware_recovered{node}} when it comes back, and sends the agent's own heartbeat.
  */
@@ -28,6 +30,10 @@ public final class BaseServer extends RobotModule {
     private static final List<DeviceNode> SUPERVISED = List.of(DeviceNode.MOTOR, DeviceNode.SONAR, DeviceNode.BUMPER,
             DeviceNode.HEAD, DeviceNode.BATTERY);
     private static final double COMMAND_HOLD = 0.5;
+    /** Odometry while the wheels turn: 20 Hz of robot time (the encoders report at 50 Hz). */
+    public static final double ODOMETRY_PERIOD = 0.05;
+    /** Odometry while the encoder counts do not change: 4 Hz, so that a still robot's pose stays fresh. */
+    public static final double ODOMETRY_KEEP_ALIVE = 0.25;
 
     private final CanBus bus;
     private final CanServerSupport can;
@@ -38,6 +44,7 @@ public final class BaseServer extends RobotModule {
     private DeviceMessage.WheelVelocityCommand setPoint = new DeviceMessage.WheelVelocityCommand(0, 0);
     private double lastCommandAt = Double.NEGATIVE_INFINITY;
     private boolean stopSent = true;
+    private final RateGate<DeviceMessage.EncoderCounts> odometryGate = new RateGate<>(ODOMETRY_PERIOD, ODOMETRY_KEEP_ALIVE);
     private DeviceMessage.MotorStatus lastMotor;
     private DeviceMessage.BumperState lastBumpers;
     private final double bootTime;
@@ -86,10 +93,11 @@ public final class BaseServer extends RobotModule {
             throw new IllegalStateException(name() + ": cannot set CAN filters: " + e.getMessage(), e);
         }
         // heartbeats are taken and checked on the receiving and timer threads, so that a backlog of
-        // work on the module's thread cannot delay them or raise a false alarm
+        // work on the module's lane cannot delay them or raise a false alarm; the lane gets only what
+        // is to be published (odometry at its rate, a fault, a change), not every frame of the bus
         bus.onReceive(frame -> {
             monitor.onFrame(frame);
-            execute(() -> can.decode(frame).ifPresent(this::onDevice));
+            can.decode(frame).ifPresent(this::received);
         });
         timers.add(context.time().every(Duration.ofMillis(50), monitor::check));
         timers.add(every(Duration.ofMillis(100), this::repeatSetPoint));
@@ -130,24 +138,32 @@ public final class BaseServer extends RobotModule {
         }
     }
 
-    private void onDevice(DeviceMessage m) {
+    /**
+     * A decoded frame, on the CAN receive thread (frames of one bus arrive one at a time; the lock only
+     * makes that explicit). Odometry integrates every encoder frame here and goes out at
+     * {@link #ODOMETRY_PERIOD} while the wheels turn, at {@link #ODOMETRY_KEEP_ALIVE} while they stand.
+     */
+    private synchronized void received(DeviceMessage m) {
         if (m instanceof DeviceMessage.Heartbeat h) {
             if (h.state() == DeviceMessage.NodeState.FAULT) {
-                publish("hardware_fault", Map.of("node", nodeName(h.nodeId()), "reason", "node reports fault state"));
+                execute(() -> publish("hardware_fault", Map.of("node", nodeName(h.nodeId()), "reason", "node reports fault state")));
             }
         } else if (m instanceof DeviceMessage.EncoderCounts e) {
-            odometry.update(e.leftTicks(), e.rightTicks(), now());
-            Map<String, Object> d = new LinkedHashMap<>();
-            d.put("x", odometry.x());
-            d.put("y", odometry.y());
-            d.put("theta", odometry.theta());
-            d.put("v", odometry.v());
-            d.put("w", odometry.w());
-            publish("odometry", d);
+            double t = now();
+            odometry.update(e.leftTicks(), e.rightTicks(), t);
+            if (odometryGate.offer(e, t)) {
+                Map<String, Object> d = new LinkedHashMap<>();
+                d.put("x", odometry.x());
+                d.put("y", odometry.y());
+                d.put("theta", odometry.theta());
+                d.put("v", odometry.v());
+                d.put("w", odometry.w());
+                execute(() -> publish("odometry", d));
+            }
         } else if (m instanceof DeviceMessage.MotorStatus s && !s.equals(lastMotor)) {
             lastMotor = s;
-            publish("motor_status", Map.of("left_stalled", s.leftStalled(), "right_stalled", s.rightStalled(),
-                    "emergency_stop", s.emergencyStopped()));
+            execute(() -> publish("motor_status", Map.of("left_stalled", s.leftStalled(), "right_stalled", s.rightStalled(),
+                    "emergency_stop", s.emergencyStopped())));
         } else if (m instanceof DeviceMessage.BumperState b && !b.equals(lastBumpers)) {
             lastBumpers = b;
             List<String> pressed = new ArrayList<>();
@@ -157,7 +173,7 @@ public final class BaseServer extends RobotModule {
                     pressed.add(names[i]);
                 }
             }
-            publish("bumpers", Map.of("pressed", pressed, "emergency_stop", b.emergencyStop()));
+            execute(() -> publish("bumpers", Map.of("pressed", pressed, "emergency_stop", b.emergencyStop())));
         }
     }
 

@@ -14,7 +14,8 @@ import org.robograph.agent.can.device.DeviceMessage;
 /**
  * The sonar server ({@code robot/sonar}): collects the ring's range frames and publishes
  * {@code sonar{ranges}} (metres from the sensor face, {@code null} for no echo; sensor i looks at
- * 2&pi;i/n from the heading) each time the last sensor's frame completes a ring.
+ * 2&pi;i/n from the heading) each time the last sensor's frame completes a ring (10 Hz on the simulated
+ * robot).
  */
 public final class SonarServer extends RobotModule {
     private final CanBus bus;
@@ -34,14 +35,15 @@ public final class SonarServer extends RobotModule {
         define("sonar", Map.of("ranges", "list"), List.of("ranges"), true,
                 "Sonar ring ranges in m from each sensor face (null: no echo); sensor i faces 2*pi*i/n from the heading.");
         filter(bus, DeviceCodec.SONAR_ID);
-        bus.onReceive(frame -> execute(() -> can.decode(frame).ifPresent(m -> {
+        // the ring is put together on the receive thread: one task for the lane per ring, not per frame
+        bus.onReceive(frame -> can.decode(frame).ifPresent(m -> {
             if (m instanceof DeviceMessage.SonarRanges s) {
                 onRanges(s);
             }
-        })));
+        }));
     }
 
-    private void onRanges(DeviceMessage.SonarRanges s) {
+    private synchronized void onRanges(DeviceMessage.SonarRanges s) {
         int[] r = s.rangesMm();
         for (int i = 0; i < r.length && s.firstSensor() + i < mm.length; i++) {
             mm[s.firstSensor() + i] = r[i];
@@ -51,7 +53,7 @@ public final class SonarServer extends RobotModule {
             for (int v : mm) {
                 ranges.add(v == DeviceMessage.SonarRanges.NO_ECHO ? null : v / 1000.0);
             }
-            publish("sonar", Map.of("ranges", ranges));
+            execute(() -> publish("sonar", Map.of("ranges", ranges)));
         }
     }
 

@@ -15,14 +15,19 @@ import org.robograph.jipc.client.Message;
 
 /**
  * Path following ({@code robot/follow_path}): on {@code follow_path} it drives the latest
- * {@code navigator_plan} with a {@link PathFollower} at 20 Hz of robot time, publishing
- * {@code velocity_command{v,w}}, and ends with {@code autonomous_stopped{reached, reason}}: reached at
+ * {@code navigator_plan} with a {@link PathFollower} at 20 Hz of robot time (a late tick is skipped, not
+ * made up), publishing {@code velocity_command{v,w}}, and ends with {@code autonomous_stopped{reached, reason}}: reached at
  * the goal; not reached at the end of an inexact plan, when blocked, or on {@code stop_robot} (which
- * also stops the robot when nothing is running). Without a fresh {@code robot_pose} it commands a stop.
+ * also stops the robot when nothing is running). Without a fresh {@code robot_pose} ({@link #POSE_STALE}) it commands a stop.
  */
 public final class FollowPathModule extends RobotModule {
     public static final Duration PERIOD = Duration.ofMillis(50);
-    private static final double POSE_STALE = 0.5;
+    /**
+     * A pose older than this (robot time) is not driven on. Poses come at 20 Hz while the robot moves and
+     * 4 Hz while it stands (the base's odometry rate), and the pose has three broker hops behind it, which
+     * at 20x simulated speed on a loaded machine can take a simulated half second.
+     */
+    public static final double POSE_STALE = 1.0;
 
     private final RobotGeometry geometry;
     private final PathFollower.Tuning tuning;

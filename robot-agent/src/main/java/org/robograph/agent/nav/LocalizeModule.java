@@ -10,7 +10,8 @@ import org.robograph.jipc.client.Message;
 
 /**
  * Localisation ({@code robot/localize}): maps odometry into the map frame from a known start pose and
- * publishes {@code robot_pose{x,y,theta}} (a {@code latest} type) for every odometry message. Optionally
+ * publishes {@code robot_pose{x,y,theta}} (a {@code latest} type) for every odometry message: 20 Hz of robot
+ * time while the robot moves, 4 Hz while it stands (the base server's odometry rate). Optionally
  * it corrects the drift from the simulator's {@code ground_truth} (at most once per
  * {@link #CORRECTION_PERIOD} s), with Gaussian noise standing in for a real localiser's error.
  */

@@ -80,4 +80,29 @@ public final class OccupancyGrid {
     public boolean blocked(Point p) {
         return blocked(col(p.x()), row(p.y()));
     }
+
+    /**
+     * The last few grids made, by map, resolution and inflation: a grid is immutable, and rasterising a
+     * large map costs a CPU second, which fifty robots of one process on the same map need not pay each.
+     */
+    public static final class Cache {
+        private record Key(RobotMap map, double resolution, double inflation) {
+        }
+
+        private final java.util.Map<Key, OccupancyGrid> grids;
+
+        public Cache(int size) {
+            this.grids = new java.util.LinkedHashMap<>(16, 0.75f, true) {
+                @Override
+                protected boolean removeEldestEntry(java.util.Map.Entry<Key, OccupancyGrid> eldest) {
+                    return size() > size;
+                }
+            };
+        }
+
+        /** Like {@link OccupancyGrid#of}, made once per distinct arguments while they stay in the cache. */
+        public synchronized OccupancyGrid of(RobotMap map, double resolution, double inflation) {
+            return grids.computeIfAbsent(new Key(map, resolution, inflation), k -> OccupancyGrid.of(map, resolution, inflation));
+        }
+    }
 }

@@ -11,6 +11,8 @@ import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ConcurrentLinkedQueue;
 import java.util.concurrent.TimeUnit;
 import java.util.function.Function;
+import java.util.function.LongConsumer;
+import org.robograph.agent.app.RateGate;
 import org.robograph.agent.app.SteppedTime;
 import org.robograph.agent.can.LoopbackCanBus;
 import org.robograph.jipc.client.JipcClient;
@@ -28,12 +30,19 @@ import org.robograph.sim.world.World;
  * robot time ({@link SteppedTime}) that agents' timers and dispatchers run on, fired after every step.
  * Per robot, a JIPC client {@code robot/sim} publishes what the simulator knows and a robot's own
  * sensors would not tell over CAN: {@code ground_truth{x,y,theta}} and {@code people} (the person
- * detector), at 10 Hz. Anything that touches the world from another thread goes through
- * {@link #call(Function)}, which runs it between two steps.
+ * detector), at 10 Hz while they change, once per {@link #TRUTH_KEEP_ALIVE} / {@link #PEOPLE_KEEP_ALIVE}
+ * while they do not (a robot standing in an empty room). Anything that touches the world from another
+ * thread goes through {@link #call(Function)}, which runs it between two steps. A paced loop reports how
+ * late each step is ({@link #onStepLateness(LongConsumer)}).
  */
 public final class Simulation implements AutoCloseable {
     public static final double DT = 0.01;
+    private static final Duration STEP = Duration.ofNanos(Math.round(DT * 1e9));
     private static final double PUBLISH_PERIOD = 0.1;
+    /** Seconds between two {@code ground_truth} of a robot that does not move. */
+    public static final double TRUTH_KEEP_ALIVE = 1.0;
+    /** Seconds between two {@code people} that have not changed. */
+    public static final double PEOPLE_KEEP_ALIVE = 0.5;
 
     private final SimWorld world;
     private final SimClock clock;
@@ -42,6 +51,9 @@ public final class Simulation implements AutoCloseable {
     private final ConcurrentLinkedQueue<Runnable> tasks = new ConcurrentLinkedQueue<>();
     private final PersonDetector people = new PersonDetector(2 * Math.PI, 6.0);
     private final List<JipcClient> clients = new ArrayList<>();
+    private final Map<String, RateGate<Pose>> truthGates = new LinkedHashMap<>();
+    private final Map<String, RateGate<List<Map<String, Object>>>> peopleGates = new LinkedHashMap<>();
+    private volatile LongConsumer stepLateness = late -> { };
     private Thread thread;
     private volatile boolean running;
     private volatile Throwable failure;
@@ -78,6 +90,8 @@ public final class Simulation implements AutoCloseable {
         RobotHardware hw = RobotHardware.attach(world, body, network, name.hashCode(), world.time());
         SimulatedRobot r = new SimulatedRobot(body, hw, network, Optional.empty());
         robots.put(name, r);
+        truthGates.put(name, new RateGate<>(0, TRUTH_KEEP_ALIVE));
+        peopleGates.put(name, new RateGate<>(0, PEOPLE_KEEP_ALIVE));
         return r;
     }
 
@@ -87,9 +101,9 @@ public final class Simulation implements AutoCloseable {
             JipcClient c = JipcClient.builder().address(host, port).name(e.getKey() + "/sim").token(token.orElse(null)).build();
             c.connect().get(15, TimeUnit.SECONDS);
             c.define("ground_truth", Map.of("fields", Map.of("x", "number", "y", "number", "theta", "number"),
-                    "required", List.of("x", "y", "theta")), true, "Simulator: the robot's true pose on the map (m, rad), 10 Hz.");
+                    "required", List.of("x", "y", "theta")), true, "Simulator: the robot's true pose on the map (m, rad), 10 Hz while it moves, 1 Hz while it stands.");
             c.define("people", Map.of("fields", Map.of("people", "list"), "required", List.of("people")), true,
-                    "Simulator person detector: [{name, kind, bearing (rad from the heading, + = left), distance (m)}], 10 Hz.");
+                    "Simulator person detector: [{name, kind, bearing (rad from the heading, + = left), distance (m)}], 10 Hz while it changes, 2 Hz while it does not.");
             c.catalog().get(15, TimeUnit.SECONDS);
             clients.add(c);
             SimulatedRobot r = e.getValue();
@@ -147,7 +161,7 @@ public final class Simulation implements AutoCloseable {
             r.hardware().step(now);
         }
         world.step(DT);
-        clock.advance(Duration.ofNanos(Math.round(DT * 1e9)));
+        stepLateness.accept(clock.advance(STEP));
         time.runDue();
         if (world.time() + 1e-9 >= nextPublish) {
             nextPublish += PUBLISH_PERIOD;
@@ -156,16 +170,20 @@ public final class Simulation implements AutoCloseable {
     }
 
     private void publishTruth() {
-        for (SimulatedRobot r : robots.values()) {
+        double now = world.time();
+        for (Map.Entry<String, SimulatedRobot> e : robots.entrySet()) {
+            SimulatedRobot r = e.getValue();
             if (r.client().isEmpty()) {
                 continue;
             }
             Pose p = r.body().pose();
-            Map<String, Object> truth = new LinkedHashMap<>();
-            truth.put("x", p.x());
-            truth.put("y", p.y());
-            truth.put("theta", p.heading());
-            r.client().get().publish("ground_truth", truth);
+            if (truthGates.get(e.getKey()).offer(p, now)) {
+                Map<String, Object> truth = new LinkedHashMap<>();
+                truth.put("x", p.x());
+                truth.put("y", p.y());
+                truth.put("theta", p.heading());
+                r.client().get().publish("ground_truth", truth);
+            }
             List<Map<String, Object>> seen = new ArrayList<>();
             for (PersonDetector.Detection d : people.detect(world, p)) {
                 Map<String, Object> m = new LinkedHashMap<>();
@@ -175,8 +193,18 @@ public final class Simulation implements AutoCloseable {
                 m.put("distance", d.distance());
                 seen.add(m);
             }
-            r.client().get().publish("people", Map.of("people", seen));
+            if (peopleGates.get(e.getKey()).offer(seen, now)) {
+                r.client().get().publish("people", Map.of("people", seen));
+            }
         }
+    }
+
+    /**
+     * {@code listener} gets, on the simulation thread after every paced step, how late the step was in
+     * wall nanoseconds (0 when on time; see {@link SimClock#advance(Duration)}). Set it before {@link #start()}.
+     */
+    public void onStepLateness(LongConsumer listener) {
+        this.stepLateness = java.util.Objects.requireNonNull(listener, "listener");
     }
 
     /** Runs {@code f} on the simulation thread between two steps (at once when the loop is not running). */

@@ -48,10 +48,51 @@ class SimClockTest {
     void pacedClockDoesNotWaitWhenTheStepTookLongerThanItsShare() throws Exception {
         FakeWall wall = new FakeWall();
         SimClock c = SimClock.paced(EPOCH, 1, wall);
+        wall.now = 1_200_000_000L;
+        long late = c.advance(Duration.ofSeconds(1));
+        assertThat(wall.sleeps).isEmpty();
+        assertThat(late).isEqualTo(200_000_000L);
+        assertThat(c.lag()).isEqualTo(Duration.ofMillis(200));
+        assertThat(c.slipped()).isZero();
+    }
+
+    @Test
+    void stepOnTimeIsNotLate() throws Exception {
+        FakeWall wall = new FakeWall();
+        SimClock c = SimClock.paced(EPOCH, 20, wall);
+        assertThat(c.advance(Duration.ofMillis(10))).isZero();
+        assertThat(wall.sleeps).containsExactly(500_000L);
+    }
+
+    @Test
+    void clockFarBehindSlipsItsScheduleInsteadOfBurstingThroughTheBacklog() throws Exception {
+        FakeWall wall = new FakeWall();
+        SimClock c = SimClock.paced(EPOCH, 20, wall);
+        wall.now = 1_000_000_000L; // a wall second lost: 20 simulated seconds at 20x
+        long late = c.advance(Duration.ofMillis(10));
+        assertThat(late).isEqualTo(1_000_000_000L - 500_000L);
+        // at most 250 ms of simulated time (12.5 ms of wall time at 20x) is caught up without waiting
+        assertThat(c.lag()).isEqualTo(Duration.ofNanos(12_500_000L));
+        assertThat(c.slipped()).isEqualTo(Duration.ofNanos(1_000_000_000L - 500_000L - 12_500_000L));
+        int withoutWaiting = 0;
+        while (true) {
+            c.advance(Duration.ofMillis(10));
+            if (!wall.sleeps.isEmpty()) {
+                break;
+            }
+            withoutWaiting++;
+        }
+        assertThat(withoutWaiting).isEqualTo(25);
+    }
+
+    @Test
+    void unboundedClockCatchesUpEverything() throws Exception {
+        FakeWall wall = new FakeWall();
+        SimClock c = SimClock.paced(EPOCH, 1, wall, Duration.ofDays(1));
         wall.now = 2_000_000_000L;
         c.advance(Duration.ofSeconds(1));
-        assertThat(wall.sleeps).isEmpty();
         assertThat(c.lag()).isEqualTo(Duration.ofSeconds(1));
+        assertThat(c.slipped()).isZero();
     }
 
     @Test
