@@ -412,8 +412,8 @@ public final class JipcClient implements AutoCloseable {
         JipcException ex = new JipcException(JipcException.CLOSED, "client closed", null);
         failPending(ex, true);
         outgoing.clear();
-        firstConnect.completeExceptionally(ex);
         setState(ConnectionState.CLOSED, null);
+        firstConnect.completeExceptionally(ex);
         if (ownExecutor != null) {
             ownExecutor.execute(ownExecutor::shutdown);
         }
@@ -690,9 +690,10 @@ public final class JipcClient implements AutoCloseable {
                     synchronized (lock) {
                         closed = true;
                     }
+                    // state first: whoever wakes on the failed connect must see CLOSED
+                    setState(ConnectionState.CLOSED, ex);
                     inbox.submit(() -> firstConnect.completeExceptionally(ex));
                     failPending(ex, true);
-                    setState(ConnectionState.CLOSED, ex);
                 }
                 return;
             }
