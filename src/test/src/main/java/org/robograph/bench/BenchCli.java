@@ -14,6 +14,7 @@ import picocli.CommandLine.Command;
             org.robograph.bench.analysis.AnalysisBench.class,
             org.robograph.bench.broker.BrokerBench.class,
             org.robograph.bench.dispatch.DispatchBench.class,
+            org.robograph.bench.fleet.FleetBench.class,
             org.robograph.bench.sim.SimBench.class,
         })
 public final class BenchCli implements Runnable {
