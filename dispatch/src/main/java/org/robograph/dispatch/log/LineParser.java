@@ -93,36 +93,37 @@ final class LineParser {
         StringBuilder b = new StringBuilder(s.length()).append(s, 0, amp);
         int i = amp;
         while (i < s.length()) {
-            char c = s.charAt(i);
-            if (c != '&') {
-                b.append(c);
-                i++;
+            if (s.charAt(i) != '&') {
+                int next = s.indexOf('&', i);
+                int to = next < 0 ? s.length() : next;
+                b.append(s, i, to);
+                i = to;
                 continue;
             }
             int semi = s.indexOf(';', i);
             if (semi < 0) {
                 return null;
             }
-            String ent = s.substring(i + 1, semi);
-            switch (ent) {
-                case "amp" -> b.append('&');
-                case "lt" -> b.append('<');
-                case "gt" -> b.append('>');
-                case "quot" -> b.append('"');
-                case "apos" -> b.append('\'');
-                default -> {
-                    try {
-                        if (ent.startsWith("#x")) {
-                            b.appendCodePoint(Integer.parseInt(ent.substring(2), 16));
-                        } else if (ent.startsWith("#")) {
-                            b.appendCodePoint(Integer.parseInt(ent.substring(1)));
-                        } else {
-                            return null;
-                        }
-                    } catch (IllegalArgumentException e) {
-                        return null;
-                    }
+            int len = semi - i - 1;
+            if (len == 4 && s.startsWith("quot", i + 1)) {
+                b.append('"');
+            } else if (len == 3 && s.startsWith("amp", i + 1)) {
+                b.append('&');
+            } else if (len == 2 && s.startsWith("lt", i + 1)) {
+                b.append('<');
+            } else if (len == 2 && s.startsWith("gt", i + 1)) {
+                b.append('>');
+            } else if (len == 4 && s.startsWith("apos", i + 1)) {
+                b.append('\'');
+            } else if (len > 1 && s.charAt(i + 1) == '#') {
+                try {
+                    boolean hex = s.charAt(i + 2) == 'x';
+                    b.appendCodePoint(Integer.parseInt(s, i + (hex ? 3 : 2), semi, hex ? 16 : 10));
+                } catch (IllegalArgumentException e) {
+                    return null;
                 }
+            } else {
+                return null;
             }
             i = semi + 1;
         }

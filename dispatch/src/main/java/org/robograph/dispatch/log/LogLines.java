@@ -15,18 +15,34 @@ import java.util.Optional;
  */
 public final class LogLines implements Closeable {
     private final InputStream in;
-    private final byte[] buf = new byte[1 << 16];
+    private final byte[] buf;
     private int pos;
     private int lim;
     private long bufStart;
-    private byte[] line = new byte[512];
+    private byte[] line = new byte[0];
     private int length;
     private long offset;
     private int number;
     private boolean newline;
+    private int attrCount = -1;
+    private int[] attrAt = new int[16];
 
     public LogLines(InputStream in) {
+        this(in, new byte[1 << 16]);
+    }
+
+    private LogLines(InputStream in, byte[] buf) {
         this.in = in;
+        this.buf = buf;
+    }
+
+    /** One line already read (re-read by offset from an index) to look at its attributes. */
+    public static LogLines of(byte[] bytes) {
+        LogLines l = new LogLines(InputStream.nullInputStream(), new byte[0]);
+        l.line = bytes;
+        l.length = bytes.length;
+        l.number = 1;
+        return l;
     }
 
     /** Moves to the next line; false at the end of the file. */
@@ -34,6 +50,7 @@ public final class LogLines implements Closeable {
         offset = bufStart + pos;
         length = 0;
         newline = false;
+        attrCount = -1;
         while (true) {
             if (pos == lim) {
                 bufStart += lim;
@@ -53,7 +70,7 @@ public final class LogLines implements Closeable {
             }
             int n = pos - start;
             if (length + n > line.length) {
-                line = Arrays.copyOf(line, Math.max(line.length * 2, length + n));
+                line = Arrays.copyOf(line, Math.max(Math.max(512, line.length * 2), length + n));
             }
             System.arraycopy(buf, start, line, length, n);
             length += n;
@@ -139,6 +156,34 @@ public final class LogLines implements Closeable {
         return Optional.of(Optional.ofNullable(LineParser.unescape(raw)).orElse(raw));
     }
 
+    /** Whether attribute {@code name} is there and its raw (escaped) value is exactly {@code value}, without decoding. */
+    public boolean attributeIs(String name, String value) {
+        int at = find(name);
+        int n = value.length();
+        if (at < 0 || at + n >= length || line[at + n] != '"') {
+            return false;
+        }
+        for (int k = 0; k < n; k++) {
+            if (line[at + k] != value.charAt(k)) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /** A hash of attribute {@code name}'s raw bytes (0 when absent): a cheap key to look a value up by. */
+    public int attributeHash(String name) {
+        int at = find(name);
+        if (at < 0) {
+            return 0;
+        }
+        int h = 1;
+        for (int i = at; i < length && line[i] != '"'; i++) {
+            h = 31 * h + line[i];
+        }
+        return h;
+    }
+
     /** The value of a numeric attribute (plain decimal, as the writer writes {@code time}); NaN when absent. */
     public double number(String name) {
         int at = find(name);
@@ -173,23 +218,60 @@ public final class LogLines implements Closeable {
         return negative ? -value : value;
     }
 
-    /** The index just after {@code  name="} in the current line, or -1. */
+    /** The index just after {@code  name="} in the current line, or -1; the line's attributes are located once. */
     private int find(String name) {
+        if (attrCount < 0) {
+            locateAttributes();
+        }
         int n = name.length();
-        int limit = length - n - 2;
         outer:
-        for (int i = 0; i < limit; i++) {
-            if (line[i] != ' ' || line[i + n + 1] != '=' || line[i + n + 2] != '"') {
+        for (int a = 0; a < attrCount; a++) {
+            int from = attrAt[2 * a];
+            int value = attrAt[2 * a + 1];
+            if (value - 2 - from != n) {
                 continue;
             }
             for (int k = 0; k < n; k++) {
-                if (line[i + 1 + k] != name.charAt(k)) {
+                if (line[from + k] != name.charAt(k)) {
                     continue outer;
                 }
             }
-            return i + n + 3;
+            return value;
         }
         return -1;
+    }
+
+    /** One pass over the start tag: where each attribute's name and value start. */
+    private void locateAttributes() {
+        attrCount = 0;
+        int i = first();
+        while (i < length && line[i] != ' ' && line[i] != '>' && line[i] != '/') {
+            i++;
+        }
+        while (i < length && line[i] == ' ') {
+            int from = i + 1;
+            int eq = from;
+            while (eq < length && line[eq] != '=' && line[eq] != ' ' && line[eq] != '>') {
+                eq++;
+            }
+            if (eq + 1 >= length || line[eq] != '=' || line[eq + 1] != '"') {
+                return;
+            }
+            int end = eq + 2;
+            while (end < length && line[end] != '"') {
+                end++;
+            }
+            if (end == length) {
+                return;
+            }
+            if (2 * attrCount + 2 > attrAt.length) {
+                attrAt = Arrays.copyOf(attrAt, attrAt.length * 2);
+            }
+            attrAt[2 * attrCount] = from;
+            attrAt[2 * attrCount + 1] = eq + 2;
+            attrCount++;
+            i = end + 1;
+        }
     }
 
     private int first() {

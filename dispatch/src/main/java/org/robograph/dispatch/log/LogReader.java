@@ -179,7 +179,8 @@ public final class LogReader {
         }
     }
 
-    private static Map<String, String> parseHeader(String text) throws XMLStreamException {
+    /** The attributes of a log's first line; an exception says why it is not a dispatcher log header. */
+    public static Map<String, String> parseHeader(String text) throws XMLStreamException {
         XMLStreamReader x = XML.createXMLStreamReader(new StringReader(text));
         try {
             while (x.hasNext()) {

@@ -69,4 +69,22 @@ class LogLinesTest {
         assertThat(l.looksComplete()).isFalse();
         assertThat(l.newline()).isFalse();
     }
+
+    @Test
+    void aLineReadByOffsetIsLookedAtTheSameWay() {
+        LogLines l = LogLines.of("<status id=\"i1\" kind=\"ended\"/>".getBytes(StandardCharsets.UTF_8));
+        assertThat(l.isElement("status")).isTrue();
+        assertThat(l.attribute("id")).contains("i1");
+        assertThat(l.attribute("kind")).contains("ended");
+    }
+
+    @Test
+    void attributesAreComparedAndHashedWithoutDecoding() {
+        LogLines l = LogLines.of("<status id=\"i1\" kind=\"fired\" net=\"N\"/>".getBytes(StandardCharsets.UTF_8));
+        assertThat(l.attributeIs("kind", "fired")).isTrue();
+        assertThat(l.attributeIs("kind", "fire")).isFalse();
+        assertThat(l.attributeIs("transition", "fired")).isFalse();
+        LogLines other = LogLines.of("<status net=\"N\" id=\"i1\"/>".getBytes(StandardCharsets.UTF_8));
+        assertThat(l.attributeHash("id")).isEqualTo(other.attributeHash("id")).isNotEqualTo(l.attributeHash("net"));
+    }
 }

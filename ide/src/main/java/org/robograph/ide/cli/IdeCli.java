@@ -1,5 +1,6 @@
 package org.robograph.ide.cli;
 
+import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -10,13 +11,15 @@ import java.util.concurrent.Callable;
 import javafx.application.Application;
 import org.robograph.ide.app.IdeApplication;
 import org.robograph.ide.app.StartOptions;
+import org.robograph.ide.playback.OpenTiming;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /**
- * {@code ./robograph ide [FILE] [--monitor HOST:PORT] [--play LOG...] [--catalog FILE]}: opens the IDE.
+ * {@code ./robograph ide [FILE] [--monitor HOST:PORT] [--play LOG... [--time-open]] [--catalog FILE]}: opens the IDE
+ * (or, with {@code --time-open}, only times opening and seeking the logs).
  * Exit codes: 0 closed normally, 1 bad file, 2 no display or bad usage.
  */
 @Command(name = "ide", mixinStandardHelpOptions = true,
@@ -37,9 +40,19 @@ public final class IdeCli implements Callable<Integer> {
             + "(default: the built-in catalog of the standard library's messages)")
     Path catalog;
 
+    @Option(names = "--time-open", description = "with --play: open the logs without a window, seek 200 times "
+            + "at random, print the times and exit")
+    boolean timeOpen;
+
+    private final PrintWriter out;
     private final PrintWriter err;
 
     IdeCli(PrintWriter err) {
+        this(new PrintWriter(System.out, true), err);
+    }
+
+    IdeCli(PrintWriter out, PrintWriter err) {
+        this.out = out;
         this.err = err;
     }
 
@@ -62,6 +75,9 @@ public final class IdeCli implements Callable<Integer> {
                 err.println("robograph ide: no such log: " + log);
                 return 1;
             }
+        }
+        if (timeOpen) {
+            return timeOpen();
         }
         if (file != null && !Files.isRegularFile(file)) {
             err.println("robograph ide: no such file: " + file);
@@ -89,6 +105,20 @@ public final class IdeCli implements Callable<Integer> {
             return 2;
         }
         return 0;
+    }
+
+    private int timeOpen() {
+        if (logs.isEmpty()) {
+            err.println("robograph ide: --time-open wants --play LOG...");
+            return 2;
+        }
+        try {
+            out.println(OpenTiming.measure(logs, 200));
+            return 0;
+        } catch (IOException | RuntimeException e) {
+            err.println("robograph ide: cannot open the logs: " + e.getMessage());
+            return 1;
+        }
     }
 
     /** What the command line asked for that is not written yet. */

@@ -2,7 +2,6 @@ package org.robograph.ide.playback;
 
 import java.io.Closeable;
 import java.io.IOException;
-import java.io.InputStream;
 import java.io.UncheckedIOException;
 import java.nio.ByteBuffer;
 import java.nio.channels.FileChannel;
@@ -17,24 +16,29 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
-import org.robograph.dispatch.runner.Json;
+import javax.xml.stream.XMLStreamException;
+import org.robograph.dispatch.log.LogLines;
+import org.robograph.dispatch.log.LogReader;
 
 /**
  * An index over one or several {@code *.log.xml}: every event (each line but the header and the
  * {@code <net>} definitions) merged on one timeline by time, then file order, each file's own order kept.
- * Per event only its file, byte offset, length and time are kept; the instances' state (marking,
- * variables, state) is checkpointed every {@link #CHECKPOINT_EVERY} events, and the state at any point is
- * the nearest checkpoint before it plus the events after it, re-read from the file.
+ * The index pass scans bytes ({@link LogLines}): per event only its file, byte offset, length, time and
+ * {@link EventKind} are kept, and a status line's fields are taken by bytes into the instances'
+ * {@link Track}s (marking and variables as JSON text), checkpointed every {@link #CHECKPOINT_EVERY}
+ * events. An event's details are parsed only when asked for ({@link #event}); the state at any point is
+ * the nearest checkpoint plus the events after it, re-read from the files.
  */
 public final class LogIndex implements Closeable {
     public static final int CHECKPOINT_EVERY = 1024;
+    private static final int NO_NET = -1;
 
     private final List<Path> files;
     private final String[] dispatchers;
     private final FileChannel[] channels;
     private final Map<String, String> netXml = new HashMap<>();
     private final List<String> hashes = new ArrayList<>();
-    private final List<Map<String, InstanceState>> checkpoints = new ArrayList<>();
+    private final List<Replay> checkpoints = new ArrayList<>();
     private final List<String> problems = new ArrayList<>();
     private final List<String> truncated = new ArrayList<>();
     private int count;
@@ -43,6 +47,7 @@ public final class LogIndex implements Closeable {
     private int[] lengthOf = new int[1024];
     private int[] hashOf = new int[1024];
     private double[] timeOf = new double[1024];
+    private byte[] kindOf = new byte[1024];
 
     private LogIndex(List<Path> files) {
         this.files = List.copyOf(files);
@@ -67,16 +72,16 @@ public final class LogIndex implements Closeable {
 
     private void build() throws IOException {
         Cursor[] cursors = new Cursor[files.size()];
-        for (int f = 0; f < files.size(); f++) {
-            channels[f] = FileChannel.open(files.get(f), StandardOpenOption.READ);
-            cursors[f] = new Cursor(f, Files.newInputStream(files.get(f)));
-            cursors[f].header();
-            cursors[f].advance();
-        }
-        Map<String, InstanceState> state = new LinkedHashMap<>();
-        checkpoints.add(Map.copyOf(state));
-        double maxTime = Double.NEGATIVE_INFINITY;
         try {
+            for (int f = 0; f < files.size(); f++) {
+                channels[f] = FileChannel.open(files.get(f), StandardOpenOption.READ);
+                cursors[f] = new Cursor(f, new LogLines(Files.newInputStream(files.get(f))));
+                cursors[f].header();
+                cursors[f].advance();
+            }
+            Replay state = new Replay(new LinkedHashMap<>());
+            checkpoints.add(state.copy());
+            double maxTime = Double.NEGATIVE_INFINITY;
             while (true) {
                 Cursor next = null;
                 for (Cursor c : cursors) {
@@ -88,23 +93,25 @@ public final class LogIndex implements Closeable {
                     break;
                 }
                 maxTime = Math.max(maxTime, next.time);
-                add(next.file, next.offset, next.length, next.hash, maxTime);
-                if (next.parsed != null) {
-                    apply(state, next.file, next.hash, next.parsed);
+                add(next.file, next.lines.offset(), next.lines.length(), next.hash, maxTime, next.kind);
+                if (next.kind.ordinal() <= EventKind.OTHER_STATUS.ordinal()) {
+                    next.track(state).apply(next.lines, next.hash >= 0 ? hashes.get(next.hash) : null);
                 }
                 if (count % CHECKPOINT_EVERY == 0) {
-                    checkpoints.add(new LinkedHashMap<>(state));
+                    checkpoints.add(state.copy());
                 }
                 next.advance();
             }
         } finally {
             for (Cursor c : cursors) {
-                c.in.close();
+                if (c != null) {
+                    c.lines.close();
+                }
             }
         }
     }
 
-    private void add(int file, long offset, int length, int hash, double time) {
+    private void add(int file, long offset, int length, int hash, double time, EventKind kind) {
         if (count == offsetOf.length) {
             int n = count * 2;
             fileOf = Arrays.copyOf(fileOf, n);
@@ -112,12 +119,14 @@ public final class LogIndex implements Closeable {
             lengthOf = Arrays.copyOf(lengthOf, n);
             hashOf = Arrays.copyOf(hashOf, n);
             timeOf = Arrays.copyOf(timeOf, n);
+            kindOf = Arrays.copyOf(kindOf, n);
         }
         fileOf[count] = (byte) file;
         offsetOf[count] = offset;
         lengthOf[count] = length;
         hashOf[count] = hash;
         timeOf[count] = time;
+        kindOf[count] = (byte) kind.ordinal();
         count++;
     }
 
@@ -144,6 +153,11 @@ public final class LogIndex implements Closeable {
         return timeOf[e];
     }
 
+    /** What event {@code e} is, known without reading it. */
+    public EventKind kind(int e) {
+        return EventKind.values()[kindOf[e]];
+    }
+
     public double endTime() {
         return count == 0 ? 0 : timeOf[count - 1];
     }
@@ -168,79 +182,112 @@ public final class LogIndex implements Closeable {
         return Optional.ofNullable(netXml.get(hash));
     }
 
-    /** Event {@code e} with every detail, re-read from its file. */
+    /** Event {@code e} with every detail, re-read from its file and parsed now. */
     public LogEvent event(int e) {
-        String text = line(e);
-        LogLine l = LogLine.parse(text).orElseThrow(() -> new IllegalStateException("event " + e + " changed on disk"));
+        String text = new String(bytes(e), StandardCharsets.UTF_8).strip();
+        LogReader.Entry l;
+        try {
+            l = LogReader.parseLine(1, text);
+        } catch (XMLStreamException | IllegalArgumentException ex) {
+            throw new IllegalStateException("event " + e + " changed on disk: " + ex.getMessage(), ex);
+        }
         double own = l.attr("time").map(Double::parseDouble).orElse(timeOf[e]);
         return new LogEvent(e, files.get(fileOf[e]).toString(), dispatchers[fileOf[e]], own, l.element(),
                 l.attributes(), l.text());
     }
 
-    /**
-     * The instances after the first {@code position} events (0: before any), in order of first
-     * appearance: a copy of the nearest checkpoint with the events after it applied.
-     */
-    public Map<String, InstanceState> stateAt(int position) {
+    /** The instances after the first {@code position} events (0: before any). */
+    public Replay replayAt(int position) {
         if (position < 0 || position > count) {
             throw new IndexOutOfBoundsException("position " + position + " of " + count);
         }
         int c = position / CHECKPOINT_EVERY;
-        Map<String, InstanceState> state = new LinkedHashMap<>(checkpoints.get(c));
-        for (int e = c * CHECKPOINT_EVERY; e < position; e++) {
-            applyEvent(state, e);
+        Replay state = checkpoints.get(c).copy();
+        int from = c * CHECKPOINT_EVERY;
+        Slabs slabs = new Slabs(from, position);
+        for (int e = from; e < position; e++) {
+            if (isStatus(e)) {
+                apply(state, fileOf[e], hashOf[e], LogLines.of(slabs.line(e)));
+            }
         }
         return state;
     }
 
-    /** Applies event {@code e} to a state (one step forward). */
-    public void applyEvent(Map<String, InstanceState> state, int e) {
-        if (hashOf[e] == -2) {
-            return;
-        }
-        LogLine.parse(line(e)).ifPresent(l -> apply(state, fileOf[e], hashOf[e], l));
+    /** The instances after the first {@code position} events, in order of first appearance. */
+    public Map<String, InstanceState> stateAt(int position) {
+        return replayAt(position).instances();
     }
 
-    private String line(int e) {
-        ByteBuffer b = ByteBuffer.allocate(lengthOf[e]);
+    /** Applies event {@code e} to a replay (one step forward). */
+    public void step(Replay state, int e) {
+        if (isStatus(e)) {
+            apply(state, fileOf[e], hashOf[e], LogLines.of(bytes(e)));
+        }
+    }
+
+    private boolean isStatus(int e) {
+        return kindOf[e] <= EventKind.OTHER_STATUS.ordinal();
+    }
+
+    private void apply(Replay state, int file, int hash, LogLines status) {
+        String id = status.attribute("id").orElse("?");
+        state.track(dispatchers[file], id).apply(status, hash >= 0 ? hashes.get(hash) : null);
+    }
+
+    private byte[] bytes(int e) {
+        return read(fileOf[e], offsetOf[e], lengthOf[e]);
+    }
+
+    private byte[] read(int file, long at, int length) {
+        ByteBuffer b = ByteBuffer.allocate(length);
         try {
-            FileChannel ch = channels[fileOf[e]];
-            long at = offsetOf[e];
+            FileChannel ch = channels[file];
             while (b.hasRemaining()) {
                 if (ch.read(b, at + b.position()) < 0) {
                     throw new IOException("file shrank");
                 }
             }
         } catch (IOException ex) {
-            throw new UncheckedIOException("cannot read " + files.get(fileOf[e]), ex);
+            throw new UncheckedIOException("cannot read " + files.get(file), ex);
         }
-        return new String(b.array(), StandardCharsets.UTF_8).strip();
+        return b.array();
     }
 
-    private void apply(Map<String, InstanceState> state, int file, int hash, LogLine l) {
-        String id = l.attr("id").orElse("?");
-        String key = dispatchers[file] + " " + id;
-        InstanceState before = state.get(key);
-        String kind = l.attr("kind").orElse("?");
-        String s = switch (kind) {
-            case "started", "resumed", "fired" -> "running";
-            case "ended" -> "ended:" + l.attr("status").orElse("?");
-            default -> kind;
-        };
-        Map<String, Object> vars = new LinkedHashMap<>(before == null ? Map.of() : before.vars());
-        l.attr("vars").ifPresent(v -> vars.putAll(Json.readMap(v)));
-        Optional<String> fired = kind.equals("fired") ? l.attr("transition")
-                : before == null || kind.equals("started") ? Optional.empty() : before.lastFired();
-        String h = hash >= 0 ? hashes.get(hash) : before == null ? "" : before.hash();
-        state.put(key, new InstanceState(dispatchers[file], id, l.attr("net").orElse("?"), h, s,
-                marking(l.attr("marking").orElse("[]")), vars, fired));
+    /** The events of a range read with one read per file instead of one per line. */
+    private final class Slabs {
+        private final byte[][] slab = new byte[files.size()][];
+        private final long[] start = new long[files.size()];
+
+        Slabs(int from, int to) {
+            long[] lo = new long[files.size()];
+            long[] hi = new long[files.size()];
+            Arrays.fill(lo, Long.MAX_VALUE);
+            for (int e = from; e < to; e++) {
+                int f = fileOf[e];
+                lo[f] = Math.min(lo[f], offsetOf[e]);
+                hi[f] = Math.max(hi[f], offsetOf[e] + lengthOf[e]);
+            }
+            for (int f = 0; f < files.size(); f++) {
+                if (lo[f] != Long.MAX_VALUE) {
+                    start[f] = lo[f];
+                    slab[f] = read(f, lo[f], (int) (hi[f] - lo[f]));
+                }
+            }
+        }
+
+        byte[] line(int e) {
+            int f = fileOf[e];
+            int at = (int) (offsetOf[e] - start[f]);
+            return Arrays.copyOfRange(slab[f], at, at + lengthOf[e]);
+        }
     }
 
     /** A JSON array of plain strings, read without a JSON library (the common case); else by Jackson. */
     @SuppressWarnings("unchecked")
     static List<String> marking(String json) {
         if (json.indexOf('\\') >= 0 || !json.startsWith("[") || !json.endsWith("]")) {
-            return (List<String>) Json.tryRead(json).filter(List.class::isInstance).orElse(List.of());
+            return (List<String>) org.robograph.dispatch.runner.Json.tryRead(json).filter(List.class::isInstance)
+                    .orElse(List.of());
         }
         List<String> out = new ArrayList<>(4);
         int i = 1;
@@ -272,86 +319,69 @@ public final class LogIndex implements Closeable {
         }
     }
 
-    /** Reads one file line by line, tracking byte offsets; net definitions are taken in passing. */
+    /** One file's lines, one event ahead; net definitions are taken in passing. */
     private final class Cursor {
         final int file;
-        final InputStream in;
-        final byte[] buf = new byte[1 << 16];
-        int pos;
-        int lim;
-        long bufStart;
-        byte[] line = new byte[512];
-        int lineNo;
+        final LogLines lines;
         final Map<String, Integer> hashByName = new HashMap<>();
+        final Map<Integer, Track> trackById = new HashMap<>();
+        String lastNet;
+        int lastNetHash = NO_NET;
         boolean hasLine;
-        long offset;
-        int length;
         int hash;
         double time;
         double lastTime;
-        LogLine parsed;
+        EventKind kind;
 
-        Cursor(int file, InputStream in) {
+        Cursor(int file, LogLines lines) {
             this.file = file;
-            this.in = in;
+            this.lines = lines;
         }
 
         void header() throws IOException {
-            if (!readLine()) {
+            if (!lines.next()) {
                 throw new IOException(files.get(file) + ": empty file, no log header");
             }
-            String h = new String(line, 0, length, StandardCharsets.UTF_8);
-            if (!h.contains("<dispatcher-log")) {
-                throw new IOException(files.get(file) + ":1: not a dispatcher log header");
+            try {
+                Map<String, String> h = LogReader.parseHeader(lines.text());
+                dispatchers[file] = h.getOrDefault("dispatcher", files.get(file).getFileName().toString());
+            } catch (XMLStreamException | IllegalArgumentException e) {
+                throw new IOException(files.get(file) + ":1: not a dispatcher log header: " + e.getMessage(), e);
             }
-            dispatchers[file] = LogLine.quickAttr(h, "dispatcher").orElse(files.get(file).getFileName().toString());
         }
 
         void advance() throws IOException {
             hasLine = false;
-            while (readLine()) {
-                String s = new String(line, 0, length, StandardCharsets.UTF_8).strip();
-                if (s.isEmpty()) {
+            while (lines.next()) {
+                if (lines.blank()) {
                     continue;
                 }
-                if (!s.endsWith(">") || !s.startsWith("<")) {
-                    if (!lastHadNewline) {
-                        truncated.add(files.get(file) + ":" + lineNo + ": truncated last line (" + s.length()
-                                + " characters) skipped");
+                String where = files.get(file) + ":" + lines.number();
+                if (!lines.looksComplete()) {
+                    if (!lines.newline()) {
+                        truncated.add(where + ": truncated last line (" + lines.text().length() + " characters) skipped");
                     } else {
-                        problems.add(files.get(file) + ":" + lineNo + ": unreadable line skipped");
+                        problems.add(where + ": unreadable line skipped");
                     }
                     continue;
                 }
-                String element = LogLine.elementOf(s);
-                if (element.equals("net")) {
-                    LogLine l = LogLine.parse(s).orElse(null);
-                    if (l == null) {
-                        problems.add(files.get(file) + ":" + lineNo + ": unreadable net line skipped");
-                        continue;
-                    }
-                    String h = l.attr("hash").orElse("");
-                    netXml.putIfAbsent(h, l.text().orElse(""));
-                    int idx = hashes.indexOf(h);
-                    if (idx < 0) {
-                        hashes.add(h);
-                        idx = hashes.size() - 1;
-                    }
-                    hashByName.put(l.attr("name").orElse(""), idx);
+                if (lines.isElement("net")) {
+                    net(where);
                     continue;
                 }
-                hash = -2;
-                parsed = null;
-                if (element.equals("status")) {
-                    parsed = LogLine.parse(s).orElse(null);
-                    if (parsed == null) {
-                        problems.add(files.get(file) + ":" + lineNo + ": unreadable status line skipped");
-                        continue;
+                kind = EventKind.of(lines);
+                hash = NO_NET;
+                if (kind.ordinal() <= EventKind.OTHER_STATUS.ordinal()) {
+                    double t = lines.number("time");
+                    if (!Double.isNaN(t)) {
+                        lastTime = t;
                     }
-                    String t = parsed.attributes().get("time");
-                    lastTime = t == null ? lastTime : Double.parseDouble(t);
-                    Integer h = hashByName.get(parsed.attributes().getOrDefault("net", ""));
-                    hash = h == null ? -1 : h;
+                    if (lastNet == null || !lines.attributeIs("net", lastNet)) {
+                        lastNet = lines.attribute("net").orElse("");
+                        Integer h = hashByName.get(lastNet);
+                        lastNetHash = h == null ? NO_NET : h;
+                    }
+                    hash = lastNetHash;
                 }
                 time = lastTime;
                 hasLine = true;
@@ -359,43 +389,34 @@ public final class LogIndex implements Closeable {
             }
         }
 
-        boolean lastHadNewline;
-
-        /** The next line into {@link #line}; sets {@link #offset} and {@link #length}. */
-        private boolean readLine() throws IOException {
-            offset = bufStart + pos;
-            length = 0;
-            lastHadNewline = false;
-            while (true) {
-                if (pos == lim) {
-                    bufStart += lim;
-                    pos = 0;
-                    lim = Math.max(0, in.read(buf));
-                    if (lim == 0) {
-                        if (length > 0) {
-                            lineNo++;
-                            return true;
-                        }
-                        return false;
-                    }
-                }
-                int start = pos;
-                while (pos < lim && buf[pos] != '\n') {
-                    pos++;
-                }
-                int n = pos - start;
-                if (length + n > line.length) {
-                    line = Arrays.copyOf(line, Math.max(line.length * 2, length + n));
-                }
-                System.arraycopy(buf, start, line, length, n);
-                length += n;
-                if (pos < lim) {
-                    pos++;
-                    lineNo++;
-                    lastHadNewline = true;
-                    return true;
-                }
+        private void net(String where) {
+            LogReader.Entry l;
+            try {
+                l = LogReader.parseLine(lines.number(), lines.text());
+            } catch (XMLStreamException | IllegalArgumentException e) {
+                problems.add(where + ": unreadable net line skipped");
+                return;
             }
+            String h = l.attr("hash").orElse("");
+            netXml.putIfAbsent(h, l.text().orElse(""));
+            int idx = hashes.indexOf(h);
+            if (idx < 0) {
+                hashes.add(h);
+                idx = hashes.size() - 1;
+            }
+            hashByName.put(l.attr("name").orElse(""), idx);
+            lastNet = null;
+        }
+
+        /** The track of the current status line, found by the id's bytes (the index pass runs on one replay). */
+        Track track(Replay state) {
+            int h = lines.attributeHash("id");
+            Track t = trackById.get(h);
+            if (t == null || !lines.attributeIs("id", t.id())) {
+                t = state.track(dispatchers[file], lines.attribute("id").orElse("?"));
+                trackById.put(h, t);
+            }
+            return t;
         }
     }
 }

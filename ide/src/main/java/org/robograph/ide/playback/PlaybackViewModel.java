@@ -3,7 +3,6 @@ package org.robograph.ide.playback;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.HashMap;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
@@ -35,7 +34,7 @@ public final class PlaybackViewModel {
     private final StringProperty status = new SimpleStringProperty("No log open.");
     private final ObservableList<InstanceState> instances = FXCollections.observableArrayList();
     private final Map<String, PetriNet> nets = new HashMap<>();
-    private Map<String, InstanceState> state = new LinkedHashMap<>();
+    private Replay state;
     private LogIndex index;
     private double playClock;
 
@@ -59,7 +58,7 @@ public final class PlaybackViewModel {
                     .append(index.problems().get(0)).append(')');
         }
         status.set(s.toString());
-        state = index.stateAt(0);
+        state = index.replayAt(0);
         moveTo(0);
     }
 
@@ -97,7 +96,7 @@ public final class PlaybackViewModel {
     }
 
     public Optional<InstanceState> instance(String dispatcher, String id) {
-        return Optional.ofNullable(state.get(dispatcher + " " + id));
+        return state == null ? Optional.empty() : state.instance(dispatcher, id);
     }
 
     /** The event that happened last (at position - 1), if any. */
@@ -131,7 +130,7 @@ public final class PlaybackViewModel {
         if (index == null || position.get() >= index.size()) {
             return false;
         }
-        index.applyEvent(state, position.get());
+        index.step(state, position.get());
         moveTo(position.get() + 1);
         return true;
     }
@@ -150,7 +149,7 @@ public final class PlaybackViewModel {
             return;
         }
         int p = Math.max(0, Math.min(index.size(), to));
-        state = index.stateAt(p);
+        state = index.replayAt(p);
         moveTo(p);
     }
 
@@ -191,7 +190,7 @@ public final class PlaybackViewModel {
         } else {
             int p = position.get();
             while (p < target) {
-                index.applyEvent(state, p++);
+                index.step(state, p++);
             }
             moveTo(p);
         }
@@ -204,7 +203,7 @@ public final class PlaybackViewModel {
     private void moveTo(int p) {
         time.set(p == 0 ? 0 : index.time(p - 1));
         position.set(p);
-        instances.setAll(state.values());
+        instances.setAll(state.instances().values());
     }
 
     public void close() {

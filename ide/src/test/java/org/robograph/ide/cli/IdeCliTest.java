@@ -73,4 +73,25 @@ class IdeCliTest {
         assertThat(code).isEqualTo(1);
         assertThat(err.toString()).contains("no such log").contains("no/such.log.xml");
     }
+
+    @Test
+    void timeOpenPrintsOpenAndSeekTimesWithoutAWindow(@org.junit.jupiter.api.io.TempDir Path tmp) throws Exception {
+        Path log = tmp.resolve("small.log.xml");
+        org.robograph.ide.playback.GeneratedLog.write(log, 5000);
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        int code = new CommandLine(new IdeCli(new PrintWriter(out, true), new PrintWriter(err, true)))
+                .execute("--play", log.toString(), "--time-open");
+        assertThat(code).as(err.toString()).isZero();
+        assertThat(out.toString()).contains("5000 events opened in").contains("200 random seeks");
+    }
+
+    @Test
+    void timeOpenWithoutLogsIsAUsageError() {
+        StringWriter err = new StringWriter();
+        int code = new CommandLine(new IdeCli(new PrintWriter(new StringWriter()), new PrintWriter(err, true)))
+                .execute("--time-open");
+        assertThat(code).isEqualTo(2);
+        assertThat(err.toString()).contains("--play");
+    }
 }
