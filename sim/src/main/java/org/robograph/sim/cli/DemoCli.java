@@ -59,6 +59,9 @@ public final class DemoCli implements Callable<Integer> {
             description = "simulated seconds without a robot's heartbeat before the fleet gives its route to the nearest robot (default ${DEFAULT-VALUE})")
     double lostAfter;
 
+    @Option(names = "--processes", description = "run the broker, the simulator, each robot's agent and the fleet as separate OS processes")
+    boolean processes;
+
     @Option(names = "--status-every", defaultValue = "3", paramLabel = "SECONDS", description = "wall seconds between status lines (default ${DEFAULT-VALUE})")
     double statusEvery;
 
@@ -106,7 +109,7 @@ public final class DemoCli implements Callable<Integer> {
         }
         try {
             Map<String, Object> s = new Demo(new Demo.Options(n, scenario, speed, Optional.ofNullable(duration), headless,
-                    port, httpPort, statusEvery, kills(), lostAfter), out).run(stopSignal);
+                    port, httpPort, statusEvery, kills(), lostAfter, processes), out).run(stopSignal);
             if (summary != null) {
                 new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT).writeValue(summary.toFile(), s);
                 out.println("summary written to " + summary);

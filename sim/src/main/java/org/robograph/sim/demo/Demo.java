@@ -49,7 +49,7 @@ public final class Demo {
     /** What to run. {@code duration}: simulated seconds (empty: until stopped). {@code httpPort} 0: any free port. */
     public record Options(int robots, String scenario, double speed, Optional<Double> duration, boolean headless,
                           int brokerPort, int httpPort, double statusEverySeconds, Map<String, Double> kills,
-                          double lostAfter) {
+                          double lostAfter, boolean processes) {
         public Options {
             kills = Map.copyOf(kills);
         }
@@ -65,13 +65,11 @@ public final class Demo {
 
     /** Runs until the duration is over or {@code stop} reaches zero; the summary has {@code clean} = true when nothing failed. */
     public Map<String, Object> run(CountDownLatch stop) throws Exception {
+        if (options.processes()) {
+            return new DemoProcesses(options, out).run(stop);
+        }
         long wallStart = System.nanoTime();
-        Scenario scenario = switch (options.scenario()) {
-            case "surveillance" -> SurveillanceScenario.of(SimulatorSupportProvider.world("office"), options.robots(),
-                    options.lostAfter());
-            case "tour" -> TourScenario.of(SimulatorSupportProvider.world("exhibition"), options.robots());
-            default -> throw new IllegalArgumentException("unknown scenario '" + options.scenario() + "' (surveillance | tour)");
-        };
+        Scenario scenario = scenario(options.scenario(), options.robots(), options.lostAfter());
         DemoAcl acl = DemoAcl.generate(scenario.robots());
         Path dir = Files.createTempDirectory("robograph-demo");
         PetriNet fleetNet = scenario.fleetNet();
@@ -196,6 +194,27 @@ public final class Demo {
         return summary;
     }
 
+    /** The scenario named {@code name} (surveillance | tour) for {@code robots} robots. */
+    public static Scenario scenario(String name, int robots, double lostAfter) throws Exception {
+        return switch (name) {
+            case "surveillance" -> SurveillanceScenario.of(SimulatorSupportProvider.world("office"), robots, lostAfter);
+            case "tour" -> TourScenario.of(SimulatorSupportProvider.world("exhibition"), robots);
+            default -> throw new IllegalArgumentException("unknown scenario '" + name + "' (surveillance | tour)");
+        };
+    }
+
+    /** Copies the built-in world {@code worldName} into {@code dir} for the web monitor; empty when there is none. */
+    static Optional<Path> worldFile(Path dir, String worldName) throws IOException {
+        Path world = dir.resolve(worldName + ".yaml");
+        try (InputStream in = Demo.class.getClassLoader().getResourceAsStream("worlds/" + worldName + ".yaml")) {
+            if (in == null) {
+                return Optional.empty();
+            }
+            Files.copy(in, world, StandardCopyOption.REPLACE_EXISTING);
+        }
+        return Optional.of(world);
+    }
+
     private Optional<WebGateway> startWeb(BrokerServer broker, Path dir, Path netsDir, String worldName)
             throws IOException, InterruptedException {
         Path world = dir.resolve(worldName + ".yaml");
@@ -220,7 +239,7 @@ public final class Demo {
         }
     }
 
-    private static Path writeNets(Path dir, PetriNet fleetNet) throws IOException {
+    static Path writeNets(Path dir, PetriNet fleetNet) throws IOException {
         Path nets = Files.createDirectories(dir.resolve("nets"));
         NetLibrary library = NetLibrary.builtIn();
         for (String name : library.names()) {
@@ -236,13 +255,13 @@ public final class Demo {
         return nets;
     }
 
-    private static boolean hasDisplay() {
+    static boolean hasDisplay() {
         String d = System.getenv("DISPLAY");
         String w = System.getenv("WAYLAND_DISPLAY");
         return (d != null && !d.isBlank()) || (w != null && !w.isBlank());
     }
 
-    private void printStatus(double t, FleetMonitor monitor) {
+    void printStatus(double t, FleetMonitor monitor) {
         StringBuilder b = new StringBuilder(String.format(Locale.ROOT, "--- t=%6.1f s%n", t));
         for (String line : monitor.statusLines()) {
             b.append("  ").append(line).append(System.lineSeparator());
@@ -252,7 +271,7 @@ public final class Demo {
     }
 
     @SuppressWarnings("unchecked")
-    private void printSummary(Map<String, Object> s) {
+    void printSummary(Map<String, Object> s) {
         out.println("=== summary: " + s.get("simulatedSeconds") + " simulated s in " + s.get("wallSeconds") + " wall s ("
                 + s.get("speedAchieved") + "x of " + s.get("speedRequested") + "x requested)");
         for (Map<String, Object> r : (List<Map<String, Object>>) s.get("robots")) {
@@ -275,11 +294,13 @@ public final class Demo {
         out.println("  preemptions: " + pre.size());
         for (Map<String, Object> p : pre) {
             out.println("    " + p.get("robot") + " " + p.get("task") + " suspended t=" + p.get("suspendedAt") + " by "
-                    + p.get("by") + ", resumed t=" + p.get("resumedAt"));
+                    + p.get("by") + ", resumed t=" + p.get("resumedAt")
+                    + (p.get("endedSuspendedAt") != null ? " (cancelled while suspended t=" + p.get("endedSuspendedAt") + ")" : ""));
         }
         for (Map<String, Object> l : (List<Map<String, Object>>) s.get("lost")) {
             out.println("  lost: " + l.get("robot") + " killed t=" + l.get("killedAt") + ", noticed t=" + l.get("noticedAt")
-                    + ", route taken over by " + l.get("takenOverBy") + " (nearest remaining: " + l.get("nearestRemaining") + ")"
+                    + ", route taken over by " + l.get("takenOverBy") + " (nearest remaining: " + l.get("nearestRemaining")
+                    + ") at t=" + l.get("takenOverAt") + ", its patrol started t=" + l.get("takeoverStartedAt")
                     + (l.get("backAt") != null ? ", back t=" + l.get("backAt") + (l.get("routeGivenBackBy") != null
                     ? ", route given back by " + l.get("routeGivenBackBy") : "") : ""));
         }

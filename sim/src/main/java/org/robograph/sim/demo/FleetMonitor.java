@@ -40,6 +40,7 @@ public final class FleetMonitor implements AutoCloseable {
     private static final Pattern ALARM_TAKEN = Pattern.compile("(alarm|serve)_(.+)");
     private static final Pattern GONE = Pattern.compile("gone_(?:idle|investigating|docking)_(.+)");
     private static final Pattern ADOPTED = Pattern.compile("adopt_(.+)_by_(.+)");
+    private static final Pattern TAKEOVER_ID = Pattern.compile("takeover_(.+)_by_.+");
     private static final Pattern BACK = Pattern.compile("back_(.+?)(?:_from_(.+))?");
 
     private static final class RobotState {
@@ -50,6 +51,7 @@ public final class FleetMonitor implements AutoCloseable {
         final Map<String, String[]> instances = new LinkedHashMap<>(); // id -> {net, marking, state}
         final List<String> visited = new ArrayList<>();
         int falseArrivals;
+        Double lastVisitAt;
     }
 
     private FleetMonitor(JipcClient client, Scenario scenario, DoubleSupplier now) {
@@ -133,7 +135,16 @@ public final class FleetMonitor implements AutoCloseable {
             case "started", "resumed" -> inst[2] = "running";
             case "suspended" -> inst[2] = "suspended";
             case "queued" -> inst[2] = "queued";
-            case "ended", "dequeued" -> s.instances.remove(id);
+            case "ended", "dequeued" -> {
+                s.instances.remove(id);
+                if ("PATROL".equals(net)) {
+                    for (Map<String, Object> p : preemptions) {
+                        if (p.get("robot").equals(robot) && p.get("task").equals(id) && p.get("resumedAt") == null) {
+                            p.put("endedSuspendedAt", round(t));
+                        }
+                    }
+                }
+            }
             default -> { }
         }
         if ("ended".equals(kind) && ("PATROL_GO".equals(id) && "reached".equals(d.get("result"))
@@ -141,6 +152,7 @@ public final class FleetMonitor implements AutoCloseable {
             Optional<String> p = scenario.routePointNear(robot, s.x, s.y, VISIT_RADIUS);
             if (p.isPresent()) {
                 s.visited.add(p.get());
+                s.lastVisitAt = round(t);
             } else {
                 s.falseArrivals++;
             }
@@ -153,6 +165,13 @@ public final class FleetMonitor implements AutoCloseable {
             p.put("by", null);
             p.put("resumedAt", null);
             preemptions.add(p);
+        }
+        Matcher takeover = TAKEOVER_ID.matcher(id);
+        if ("started".equals(kind) && takeover.matches()) {
+            Map<String, Object> l = openLosses.get(takeover.group(1));
+            if (l != null && robot.equals(l.get("takenOverBy"))) {
+                l.put("takeoverStartedAt", round(t));
+            }
         }
         if ("started".equals(kind) && (id.startsWith("dock_") || id.startsWith("investigate_") || id.startsWith("takeover_"))) {
             for (Map<String, Object> p : preemptions) {
@@ -323,6 +342,7 @@ public final class FleetMonitor implements AutoCloseable {
         l.put("nearestRemaining", null);
         l.put("takenOverBy", null);
         l.put("takenOverAt", null);
+        l.put("takeoverStartedAt", null);
         l.put("backAt", null);
         l.put("routeGivenBackBy", null);
         return l;
@@ -343,7 +363,7 @@ public final class FleetMonitor implements AutoCloseable {
             for (String[] i : s.instances.values()) {
                 (i[2].equals("running") ? running : suspended).add(i[0] + "[" + i[1] + "]");
             }
-            String task = running.isEmpty() ? "idle" : String.join(" > ", running);
+            String task = gone.contains(e.getKey()) ? "LOST (no heartbeat)" : running.isEmpty() ? "idle" : String.join(" > ", running);
             if (!suspended.isEmpty()) {
                 task += "  (suspended: " + String.join(", ", suspended) + ")";
             }
@@ -366,6 +386,7 @@ public final class FleetMonitor implements AutoCloseable {
             r.put("route", scenario.routes().get(e.getKey()).stream().map(p -> p.name()).toList());
             r.put("pointsVisited", s.visited.size());
             r.put("visited", List.copyOf(s.visited));
+            r.put("lastVisitAt", s.lastVisitAt);
             r.put("reachedAwayFromRoute", s.falseArrivals);
             r.put("x", Double.isNaN(s.x) ? null : round(s.x));
             r.put("y", Double.isNaN(s.y) ? null : round(s.y));
