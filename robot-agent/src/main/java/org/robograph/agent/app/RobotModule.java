@@ -137,13 +137,14 @@ public abstract class RobotModule implements AutoCloseable {
             return;
         }
         closed = true;
+        // the lane first: a timer tick already queued must not touch what onClose releases
+        lane.close();
         try {
             onClose();
         } finally {
             if (client != null) {
                 client.close();
             }
-            lane.close();
         }
     }
 
