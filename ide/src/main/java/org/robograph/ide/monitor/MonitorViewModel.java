@@ -1,6 +1,7 @@
 package org.robograph.ide.monitor;
 
 import java.time.Duration;
+import java.time.Instant;
 import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.HashSet;
@@ -48,7 +49,7 @@ public final class MonitorViewModel implements AutoCloseable {
     private final Set<String> snapshotInFlight = new HashSet<>();
     private final Set<String> snapshotAgain = new HashSet<>();
     private final Map<String, Long> lastSeq = new HashMap<>();
-    private final Map<String, Long> lastSeen = new java.util.concurrent.ConcurrentHashMap<>();
+    private final SeenMessages seen = new SeenMessages();
     private JipcClient client;
 
     public MonitorViewModel(Executor ui) {
@@ -81,7 +82,8 @@ public final class MonitorViewModel implements AutoCloseable {
             client.subscribe(STATUS, m -> ui.execute(() -> onStatus(m)));
             client.subscribe(END, m -> ui.execute(() -> onEnd(m)));
             // when each type was last seen, for "why isn't it firing?" (kept off the UI thread)
-            client.subscribe("*", m -> lastSeen.put(m.type(), m.timestamp()));
+            client.subscribe("*", m -> seen.note(new SeenMessage(m.type(), m.from(), Instant.ofEpochMilli(m.timestamp()),
+                    m.data())));
             ui.execute(() -> status.set("Connected to " + host + ":" + port + " as " + name + "."));
             client.catalog().thenAccept(entries -> ui.execute(() -> {
                 for (var e : entries) {
@@ -148,6 +150,8 @@ public final class MonitorViewModel implements AutoCloseable {
     private void applySnapshot(String dispatcher, Reply r) {
         Map<String, Object> d = r.data();
         long seq = number(d.get("seq"));
+        double time = d.get("time") instanceof Number n ? n.doubleValue() : 0;
+        long wall = System.currentTimeMillis();
         if (d.get("nets") instanceof Map<?, ?> m) {
             m.forEach((h, n) -> {
                 hashByName.put(String.valueOf(n), String.valueOf(h));
@@ -164,7 +168,8 @@ public final class MonitorViewModel implements AutoCloseable {
                 put(new MonitoredInstance(dispatcher, id, String.valueOf(i.get("net")), String.valueOf(i.get("hash")),
                         String.valueOf(i.get("state")), strings(i.get("marking")), (Map<String, Object>) i.getOrDefault("vars",
                         Map.of()), before == null ? Optional.empty() : before.lastFired(),
-                        String.valueOf(i.get("owner")), (int) number(i.get("priority")), seq));
+                        String.valueOf(i.get("owner")), (int) number(i.get("priority")), seq,
+                        (Map<String, Object>) i.getOrDefault("params", Map.of()), timers(i.get("timers")), time, time, wall));
             }
         }
         queues.put(dispatcher, new DispatcherQueue(dispatcher, d.get("serial") == null ? "" : String.valueOf(d.get("serial")),
@@ -215,8 +220,11 @@ public final class MonitorViewModel implements AutoCloseable {
         };
         Optional<String> fired = kind.equals("fired") ? Optional.ofNullable((String) d.get("transition"))
                 : before == null || kind.equals("started") ? Optional.empty() : before.lastFired();
+        double time = d.get("time") instanceof Number n ? n.doubleValue() : before == null ? 0 : before.clock();
         put(new MonitoredInstance(dispatcher, id, net, hash, state, strings(d.get("marking")), vars, fired,
-                before == null ? "" : before.owner(), before == null ? 0 : before.priority(), seq));
+                before == null ? "" : before.owner(), before == null ? 0 : before.priority(), seq,
+                before == null ? Map.of() : before.params(), before == null ? Map.of() : before.timers(),
+                before == null ? time : before.timersAt(), time, System.currentTimeMillis()));
         if (!kind.equals("fired") || hash.isEmpty()) {
             attach(dispatcher); // queue, owner, priority and new nets come with the snapshot
         }
@@ -246,56 +254,45 @@ public final class MonitorViewModel implements AutoCloseable {
         return o == null ? List.of() : List.of(String.valueOf(o));
     }
 
+    private static Map<String, Double> timers(Object o) {
+        Map<String, Double> out = new LinkedHashMap<>();
+        if (o instanceof Map<?, ?> m) {
+            m.forEach((k, v) -> {
+                if (v instanceof Number n) {
+                    out.put(String.valueOf(k), n.doubleValue());
+                }
+            });
+        }
+        return out;
+    }
+
     /** When a message of {@code type} was last seen (broker timestamp, ms), if since connecting. */
     public Optional<Long> lastSeen(String type) {
-        return Optional.ofNullable(lastSeen.get(type));
+        return seen.ofType(type).stream().findFirst().map(m -> m.time().toEpochMilli());
+    }
+
+    /** The last messages seen since connecting (the inspector reads them). */
+    public SeenMessages seen() {
+        return seen;
+    }
+
+    /** Asks a dispatcher for a fresh snapshot (timers, queue): the view does before explaining a transition. */
+    public void refresh(String dispatcher) {
+        attach(dispatcher);
+    }
+
+    /** "Why isn't it firing?" in parts, or empty while the net has not arrived. */
+    public Optional<WhyNotFiring> why(MonitoredInstance instance) {
+        return net(instance.hash()).map(n -> new WhyNotFiring(n, instance, seen, System.currentTimeMillis()));
     }
 
     /**
-     * "Why isn't it firing?": the unmarked input places, marked inhibitor places and occupied output
-     * places ({@code FiringRule.blocking}) of a transition in the instance's current marking, then the
-     * trigger it waits for and when that type was last seen.
+     * "Why isn't it firing?" as text: blocking places, the trigger and when its type was last seen, a
+     * timer's time left, each part of the guard with its value now, the last messages it waits for.
      */
     public String whyNotFiring(MonitoredInstance instance, String transitionId) {
-        Optional<PetriNet> net = net(instance.hash());
-        if (net.isEmpty()) {
-            return "The net of " + instance.id() + " has not arrived yet.";
-        }
-        org.robograph.nets.model.FiringRule rule = org.robograph.nets.model.FiringRule.of(net.get());
-        Optional<Integer> t = rule.transitionIndex(transitionId);
-        if (t.isEmpty()) {
-            return "No transition '" + transitionId + "' in " + net.get().name() + ".";
-        }
-        int[] marked = instance.marking().stream().map(rule::placeIndex).flatMap(Optional::stream).mapToInt(i -> i).toArray();
-        org.robograph.nets.model.Marking m = org.robograph.nets.model.Marking.of(rule.placeCount(), marked);
-        org.robograph.nets.model.FiringRule.Blocking b = rule.blocking(m, t.get());
-        StringBuilder out = new StringBuilder();
-        if (!b.unmarkedInputs().isEmpty()) {
-            out.append("Input places without a mark: ").append(String.join(", ", b.unmarkedInputs())).append(".\n");
-        }
-        if (!b.markedInhibitors().isEmpty()) {
-            out.append("Marked places behind inhibitor arcs: ").append(String.join(", ", b.markedInhibitors())).append(".\n");
-        }
-        if (!b.occupiedOutputs().isEmpty()) {
-            out.append("Output places already marked (contact): ").append(String.join(", ", b.occupiedOutputs())).append(".\n");
-        }
-        if (out.length() == 0) {
-            out.append("Enabled by the marking.\n");
-        }
-        net.get().transitions().stream().filter(x -> x.id().equals(transitionId)).findFirst().ifPresent(x -> {
-            org.robograph.nets.model.Trigger trigger = x.trigger().orElse(null);
-            if (trigger instanceof org.robograph.nets.model.Trigger.OnMessage on) {
-                out.append("Waits for a message ").append(on.type()).append(on.from().map(f -> " from " + f).orElse(""));
-                out.append(lastSeen(on.type()).map(ms -> "; last seen " + java.time.Instant.ofEpochMilli(ms))
-                        .orElse("; not seen since the monitor connected")).append('.');
-            } else if (trigger instanceof org.robograph.nets.model.Trigger.OnTimer timer) {
-                out.append("Waits for timer '").append(timer.name()).append("' to expire.");
-            } else {
-                out.append("Immediate (no trigger).");
-            }
-            x.guard().ifPresent(g -> out.append(" Guard: ").append(g.source()));
-        });
-        return out.toString();
+        return why(instance).map(w -> w.explain(transitionId))
+                .orElse("The net of " + instance.id() + " has not arrived yet.");
     }
 
     @Override
