@@ -42,7 +42,8 @@ import picocli.CommandLine.Option;
  * Tokens come in an {@code @FILE} argument file (picocli's), never on the command line.
  *
  * <p>The parent talks to a part over its standard streams: a part prints {@code ready} (the simulator first
- * one {@code can ROBOT PORT} line per robot) once connected; it reads {@code start MILLIS} (simulated zero on
+ * one {@code can ROBOT PORT} line per robot, then waits for {@code connect}: the broker is up) once connected;
+ * it reads {@code start MILLIS} (simulated zero on
  * the wall clock, {@link SharedTime}) and, for the fleet, {@code run} (start the scenario's fleet task); at the
  * end of its standard input (the parent ended, even killed) it exits.
  */
@@ -93,13 +94,34 @@ public final class DemoPartCli {
         private final SharedTime time;
         private final Runnable onRun;
         private final CountDownLatch gone = new CountDownLatch(1);
+        private final CountDownLatch connect = new CountDownLatch(1);
 
         Parent(SharedTime time, Runnable onRun) {
             this.time = time;
             this.onRun = onRun;
         }
 
+        /** Waits for {@code connect} (the broker is up); false when the parent went away first. */
+        boolean awaitConnect() throws InterruptedException {
+            while (!connect.await(100, java.util.concurrent.TimeUnit.MILLISECONDS)) {
+                if (gone.getCount() == 0) {
+                    return false;
+                }
+            }
+            return true;
+        }
+
+        /** Waits for the end of the parent's input. */
+        void await() throws InterruptedException {
+            gone.await();
+        }
+
         void follow() throws InterruptedException {
+            listen();
+            gone.await();
+        }
+
+        void listen() {
             Thread t = new Thread(() -> {
                 try (BufferedReader in = new BufferedReader(new InputStreamReader(System.in, StandardCharsets.UTF_8))) {
                     for (String line; (line = in.readLine()) != null; ) {
@@ -107,6 +129,8 @@ public final class DemoPartCli {
                             time.start(Long.parseLong(line.substring("start ".length()).trim()));
                         } else if (line.equals("run")) {
                             onRun.run();
+                        } else if (line.equals("connect")) {
+                            connect.countDown();
                         }
                     }
                 } catch (Exception e) {
@@ -116,7 +140,6 @@ public final class DemoPartCli {
             }, "demo-parent");
             t.setDaemon(true);
             t.start();
-            gone.await();
         }
     }
 
@@ -143,10 +166,17 @@ public final class DemoPartCli {
                         servers.add(server);
                         System.out.println("can " + r + " " + server.port());
                     }
+                    System.out.flush();
+                    // the CAN buses are served before the broker is up, so that the agents can start with it
+                    Parent parent = new Parent(time, () -> { });
+                    parent.listen();
+                    if (!parent.awaitConnect()) {
+                        return 0;
+                    }
                     sim.connect(common.host(), common.port(), common.token());
                     sim.start();
                     ready(System.out);
-                    new Parent(time, () -> { }).follow();
+                    parent.await();
                     return sim.failure().isPresent() ? 1 : 0;
                 } finally {
                     servers.forEach(SocketcandServer::close);

@@ -130,17 +130,26 @@ final class DemoProcesses {
         Demo demo = new Demo(options, out);
         FleetMonitor monitor = null;
         Map<String, Object> summary;
+        Map<String, Double> startup = new LinkedHashMap<>();
         try {
             List<String> brokerArgs = new ArrayList<>(List.of("broker", "--port", String.valueOf(options.brokerPort()),
                     "--bind", "127.0.0.1", "--acl", aclFile.toString(), "--http-port", String.valueOf(freeOrAny(options.httpPort())),
                     "--nets", netsDir.toString()));
             Optional<Path> world = Demo.worldFile(dir, scenario.world().name());
             world.ifPresent(w -> brokerArgs.addAll(List.of("--world", w.toString())));
-            Child broker = start("broker", dir, brokerArgs);
-            String listening = broker.await("jipc broker listening on ");
             String host = "127.0.0.1";
-            int port = Integer.parseInt(listening.substring(listening.lastIndexOf(':') + 1).trim());
+            int port = options.brokerPort() != 0 ? options.brokerPort() : anyFreePort();
+            brokerArgs.set(2, String.valueOf(port));
+            List<String> common = List.of("--scenario", options.scenario(), "--robots", String.valueOf(options.robots()),
+                    "--lost-after", String.valueOf(options.lostAfter()), "--speed", String.valueOf(options.speed()),
+                    "--broker", host + ":" + port);
+            // the simulator serves the CAN buses while the broker starts; it connects once the broker is up
+            Child broker = start("broker", dir, brokerArgs);
+            Child sim = start("sim", dir, concat(List.of("sim"), common, List.of("@" + robotArgs)));
+            broker.await("jipc broker listening on ");
             String web = broker.await("web monitor on ");
+            startup.put("broker", since(wallStart));
+            sim.send("connect");
             out.println("broker     jipc://" + host + ":" + port + "  (process " + broker.process.pid() + "; ACL generated; robots "
                     + String.join(", ", scenario.robots()) + ")");
             out.println("operator   name ops/<anything>  token " + acl.operatorToken());
@@ -149,16 +158,11 @@ final class DemoProcesses {
             if (!options.headless() && Demo.hasDisplay()) {
                 out.println("ide        the IDE's monitor mode is not available yet; use the web monitor");
             }
-            List<String> common = List.of("--scenario", options.scenario(), "--robots", String.valueOf(options.robots()),
-                    "--lost-after", String.valueOf(options.lostAfter()), "--speed", String.valueOf(options.speed()),
-                    "--broker", host + ":" + port);
-            Child sim = start("sim", dir, concat(List.of("sim"), common, List.of("@" + robotArgs)));
             Map<String, Integer> canPorts = new LinkedHashMap<>();
             for (int i = 0; i < scenario.robots().size(); i++) {
                 String[] can = sim.await("can ").split(" ");
                 canPorts.put(can[1], Integer.parseInt(can[2]));
             }
-            sim.await("ready");
             Map<String, Child> agents = new LinkedHashMap<>();
             for (String r : scenario.robots()) {
                 agents.put(r, start("agent " + r, dir, concat(List.of("agent", "--robot", r, "--can",
@@ -169,6 +173,8 @@ final class DemoProcesses {
                 c.await("ready");
             }
             fleet.await("ready");
+            sim.await("ready");
+            startup.put("agentsAndFleet", since(wallStart));
             for (String r : options.kills().keySet()) {
                 if (!agents.containsKey(r)) {
                     throw new IllegalArgumentException("--kill " + r + ": no such robot (" + String.join(", ", agents.keySet()) + ")");
@@ -185,6 +191,7 @@ final class DemoProcesses {
                 c.send("start " + zero);
             }
             awaitLocated(host, port, acl.fleetToken(), scenario.robots());
+            startup.put("located", since(wallStart));
             fleet.send("run");
             long simStartWall = System.nanoTime();
             long nextStatus = System.nanoTime();
@@ -237,6 +244,7 @@ final class DemoProcesses {
             summary.put("speedRequested", options.speed());
             summary.put("speedAchieved", Math.round(simulated / wallSeconds * 100) / 100.0);
             summary.put("startupSeconds", Math.round((simStartWall - wallStart) / 1e7) / 100.0);
+            summary.put("startupSteps", startup);
             summary.putAll(monitor.summary());
             List<Object> errors = new ArrayList<>((List<?>) summary.get("errors"));
             errors.addAll(failures);
@@ -252,6 +260,10 @@ final class DemoProcesses {
         }
         demo.printSummary(summary);
         return summary;
+    }
+
+    private static double since(long wallStart) {
+        return Math.round((System.nanoTime() - wallStart) / 1e7) / 100.0;
     }
 
     private List<Map<String, Object>> processes() {
@@ -342,6 +354,12 @@ final class DemoProcesses {
         Files.createFile(file, PosixFilePermissions.asFileAttribute(PosixFilePermissions.fromString("rw-------")));
         Files.writeString(file, text);
         return file;
+    }
+
+    private static int anyFreePort() throws IOException {
+        try (ServerSocket s = new ServerSocket(0, 1, InetAddress.getLoopbackAddress())) {
+            return s.getLocalPort();
+        }
     }
 
     /** {@code port} when it is free on loopback (or 0), else 0: any free port. */
