@@ -1,6 +1,5 @@
 package org.robograph.jipc.broker;
 
-import com.fasterxml.jackson.databind.JsonNode;
 import io.netty.buffer.ByteBuf;
 import io.netty.buffer.ByteBufAllocator;
 import org.robograph.jipc.protocol.ClientFrame;
@@ -337,9 +336,8 @@ public final class Broker {
     }
 
     private static Optional<String> validate(Catalog.TypeInfo type, RawJson data) {
-        try {
-            JsonNode node = Json.MAPPER.readTree(data.bytes());
-            return type.schema.get().violation(node);
+        try (com.fasterxml.jackson.core.JsonParser p = Json.MAPPER.getFactory().createParser(data.bytes())) {
+            return type.schema.get().violation(p);
         } catch (IOException e) {
             return Optional.of("data is not valid JSON");
         }

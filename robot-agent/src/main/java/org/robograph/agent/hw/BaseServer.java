@@ -6,6 +6,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import org.robograph.agent.app.ModuleContext;
+import static org.robograph.agent.app.WireNumbers.fine;
 import org.robograph.agent.app.RateGate;
 import org.robograph.agent.app.RobotModule;
 import org.robograph.agent.app.RobotTime;
@@ -153,11 +154,11 @@ public final class BaseServer extends RobotModule {
             odometry.update(e.leftTicks(), e.rightTicks(), t);
             if (odometryGate.offer(e, t)) {
                 Map<String, Object> d = new LinkedHashMap<>();
-                d.put("x", odometry.x());
-                d.put("y", odometry.y());
-                d.put("theta", odometry.theta());
-                d.put("v", odometry.v());
-                d.put("w", odometry.w());
+                d.put("x", fine(odometry.x()));
+                d.put("y", fine(odometry.y()));
+                d.put("theta", fine(odometry.theta()));
+                d.put("v", fine(odometry.v()));
+                d.put("w", fine(odometry.w()));
                 execute(() -> publish("odometry", d));
             }
         } else if (m instanceof DeviceMessage.MotorStatus s && !s.equals(lastMotor)) {

@@ -8,6 +8,7 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
 import org.robograph.agent.app.ModuleContext;
+import static org.robograph.agent.app.WireNumbers.fine;
 import org.robograph.agent.app.RobotModule;
 import org.robograph.agent.app.RobotTime;
 import org.robograph.agent.hw.RobotGeometry;
@@ -126,7 +127,7 @@ public final class FollowPathModule extends RobotModule {
     }
 
     private void command(PathFollower.Command c) {
-        publish("velocity_command", Map.of("v", c.v(), "w", c.w()));
+        publish("velocity_command", Map.of("v", fine(c.v()), "w", fine(c.w())));
     }
 
     private void stop(boolean reached, String reason) {

@@ -5,6 +5,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Random;
 import org.robograph.agent.app.ModuleContext;
+import static org.robograph.agent.app.WireNumbers.fine;
 import org.robograph.agent.app.RobotModule;
 import org.robograph.jipc.client.Message;
 
@@ -59,9 +60,9 @@ public final class LocalizeModule extends RobotModule {
         oth = number(m.data(), "theta", 0);
         RobotPose p = mapPose();
         Map<String, Object> d = new LinkedHashMap<>();
-        d.put("x", p.x());
-        d.put("y", p.y());
-        d.put("theta", p.theta());
+        d.put("x", fine(p.x()));
+        d.put("y", fine(p.y()));
+        d.put("theta", fine(p.theta()));
         publish("robot_pose", d);
     }
 

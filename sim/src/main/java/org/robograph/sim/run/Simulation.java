@@ -14,6 +14,7 @@ import java.util.function.Function;
 import java.util.function.LongConsumer;
 import org.robograph.agent.app.RateGate;
 import org.robograph.agent.app.SteppedTime;
+import static org.robograph.agent.app.WireNumbers.fine;
 import org.robograph.agent.can.LoopbackCanBus;
 import org.robograph.jipc.client.JipcClient;
 import org.robograph.sim.devices.RobotHardware;
@@ -179,9 +180,9 @@ public final class Simulation implements AutoCloseable {
             Pose p = r.body().pose();
             if (truthGates.get(e.getKey()).offer(p, now)) {
                 Map<String, Object> truth = new LinkedHashMap<>();
-                truth.put("x", p.x());
-                truth.put("y", p.y());
-                truth.put("theta", p.heading());
+                truth.put("x", fine(p.x()));
+                truth.put("y", fine(p.y()));
+                truth.put("theta", fine(p.heading()));
                 r.client().get().publish("ground_truth", truth);
             }
             List<Map<String, Object>> seen = new ArrayList<>();
@@ -189,8 +190,8 @@ public final class Simulation implements AutoCloseable {
                 Map<String, Object> m = new LinkedHashMap<>();
                 m.put("name", d.name());
                 m.put("kind", d.kind().name().toLowerCase());
-                m.put("bearing", d.bearing());
-                m.put("distance", d.distance());
+                m.put("bearing", fine(d.bearing()));
+                m.put("distance", fine(d.distance()));
                 seen.add(m);
             }
             if (peopleGates.get(e.getKey()).offer(seen, now)) {
