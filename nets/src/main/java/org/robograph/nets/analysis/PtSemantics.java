@@ -36,6 +36,7 @@ final class PtSemantics implements Semantics {
     private final long[][] delta;
     private final long[] initial;
     private final boolean hasFinals;
+    private final long[] next;
 
     PtSemantics(PtNet net, int bits) {
         if (bits < 1 || bits > 62) {
@@ -151,6 +152,7 @@ final class PtSemantics implements Semantics {
             anyFinal |= place.isFinal();
         }
         hasFinals = anyFinal;
+        next = new long[words];
     }
 
     int bits() {
@@ -226,6 +228,23 @@ final class PtSemantics implements Semantics {
             m[dw[i]] += d[i];
         }
         return true;
+    }
+
+    @Override
+    public int successors(long[] m, long[] out, int[] transitions, int at) {
+        int k = at;
+        for (int t = 0; t < testWord.length; t++) {
+            if (!isEnabled(m, t)) {
+                continue;
+            }
+            System.arraycopy(m, 0, next, 0, words);
+            if (!fire(next, t)) {
+                return -1;
+            }
+            System.arraycopy(next, 0, out, k * words, words);
+            transitions[k++] = t;
+        }
+        return k - at;
     }
 
     @Override

@@ -2,7 +2,8 @@ package org.robograph.nets.analysis;
 
 /**
  * A firing rule over markings packed in {@code words()} longs, as the explorer needs it. Implementations
- * adapt {@link org.robograph.nets.model.FiringRule} (binary) or the P/T counter rule; none allocates.
+ * adapt {@link org.robograph.nets.model.FiringRule} (binary) or the P/T counter rule; none allocates once
+ * built. An instance keeps scratch space for {@link #successors}: one exploration at a time.
  */
 interface Semantics {
     int words();
@@ -16,28 +17,20 @@ interface Semantics {
 
     boolean isEnabled(long[] marking, int transition);
 
-    /** Words in a transition mask: {@code (transitionCount() + 63) / 64}. */
-    default int transitionWords() {
-        return (transitionCount() + 63) >>> 6;
-    }
-
-    /**
-     * Writes into {@code mask} a superset of the transitions enabled in {@code marking} (bit {@code t} of word
-     * {@code t / 64}); the explorer asks {@link #isEnabled} only about these.
-     */
-    default void candidates(long[] marking, long[] mask) {
-        java.util.Arrays.fill(mask, -1L);
-        int tail = transitionCount() & 63;
-        if (tail != 0) {
-            mask[mask.length - 1] = (1L << tail) - 1;
-        }
-    }
-
     /**
      * Fires an enabled transition in place. Returns false, leaving {@code marking} unspecified, when the
      * successor cannot be represented (a P/T counter overflow).
      */
     boolean fire(long[] marking, int transition);
+
+    /**
+     * Every successor of {@code marking}, in increasing transition order: the {@code i}-th goes to
+     * {@code out[(at + i) * words() ..]} and the transition reaching it to {@code transitions[at + i]}; the
+     * arrays have room for {@code transitionCount()} successors from {@code at}. Returns how many, or -1 when
+     * a successor cannot be represented (a P/T counter overflow). Exactly the transitions {@link #isEnabled}
+     * accepts, each fired as {@link #fire} does.
+     */
+    int successors(long[] marking, long[] out, int[] transitions, int at);
 
     /** Tokens on {@code place} in {@code marking}. */
     long tokens(long[] marking, int place);

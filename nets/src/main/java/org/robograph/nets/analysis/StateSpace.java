@@ -1,14 +1,25 @@
 package org.robograph.nets.analysis;
 
+import java.util.function.BooleanSupplier;
+
 /**
- * The reachability graph, explored breadth-first: markings packed in a paged {@code long[]} arena
- * (state {@code i} at offset {@code (i mod PAGE) * words} of page {@code i / PAGE}), an open-addressing hash
- * set of state indexes, a parent pointer and parent transition per state (shortest firing sequences), and
- * successor lists in compressed-row form (states are expanded in index order, so their edges are
- * contiguous). No object per state, and growth adds pages instead of copying. Bounded by {@link Limits}:
- * when a bound is hit the graph holds the states found so far and {@link #complete()} is false.
+ * The reachability graph, explored breadth-first. An open-addressing hash table (linear probing) holds each
+ * state's marking words <em>inline</em> with its hash and index, so a probe reads one cache line and never
+ * the arena; the successors of a state are generated into a reusable buffer and all their slots are
+ * touched before any is compared, so the memory loads overlap. States are numbered in discovery order; a
+ * paged {@code long[]} arena gives the marking of state {@code i} (at offset {@code (i mod PAGE) * words}
+ * of page {@code i / PAGE}), read sequentially as the queue advances: the BFS queue is the state numbering
+ * itself. Per state a parent pointer and parent transition (shortest firing sequences); successor lists in
+ * compressed-row form. No object per state; growth adds pages instead of copying. Bounded by
+ * {@link Limits} and a cancel test: when one stops it the graph holds the states found so far and
+ * {@link #complete()} is false.
  */
 final class StateSpace {
+    /** Stop reason of a cancelled exploration. */
+    static final String CANCELLED = "cancelled";
+    /** States expanded between two looks at the cancel test and the thread's interrupt flag. */
+    static final int CANCEL_CHECK_INTERVAL = 4096;
+
     private static final int NONE = -1;
     private static final int PAGE_BITS = 16;
     private static final int PAGE = 1 << PAGE_BITS;
@@ -17,20 +28,30 @@ final class StateSpace {
     private static final int EDGE_PAGE = 1 << EDGE_PAGE_BITS;
     private static final int EDGE_PAGE_MASK = EDGE_PAGE - 1;
     private static final long MAX_EDGES = Integer.MAX_VALUE - 1;
+    private static final int MIN_SLOTS = 1024;
+    // a large long[] starts a region (G1 humongous object) plus a 16-byte header: 6 longs reach the next line
+    private static final int BASE = 6;
+    /** Most states expanded together (their successors generated, then hashed and looked up as a batch). */
+    private static final int BLOCK = 64;
+    /** Successors a block's buffer holds (more when one state can have more). */
+    private static final int BLOCK_SUCCESSORS = 4096;
 
     private final Semantics semantics;
     private final int words;
     private final long memoryBudget;
     private final long maxStates;
+    private final BooleanSupplier cancel;
 
     private long[][] arena = new long[16][];
     private int[][] parent = new int[16][];
     private int[][] parentTransition = new int[16][];
     private int[][] edgeStart = new int[16][];
     private int statePages;
-    // entry: hash in the high 32 bits, state index + 1 in the low 32 (0 = empty): a probe rarely touches the arena
+    // slot i at table[BASE + i * stride]: (hash << 32 | state index + 1), 0 when empty, then the marking's
+    // words; stride a power of two up to a cache line, and BASE puts slots on line boundaries in a large array
+    private final int stride;
     private long[] table;
-    private int tableMask;
+    private int slotMask;
     private int count;
 
     private int[][] edgeTarget = new int[16][];
@@ -45,12 +66,16 @@ final class StateSpace {
     private int overflowState = NONE;
     private long nanos;
     private long cpuNanos;
+    // what the slot touches read; kept so that the JIT cannot drop those loads
+    private long touched;
 
-    private StateSpace(Semantics semantics, Limits limits) {
+    private StateSpace(Semantics semantics, Limits limits, BooleanSupplier cancel) {
         this.semantics = semantics;
         this.words = semantics.words();
+        this.stride = words + 1 <= 8 ? Integer.highestOneBit(2 * words + 1) : words + 1;
         this.maxStates = Math.min(limits.maxStates(), Integer.MAX_VALUE - 1);
         this.memoryBudget = Math.min(limits.maxMemory(), available(limits.maxMemory()));
+        this.cancel = cancel;
     }
 
     /** Heap the JVM can still give, with a margin for the analysis passes; collects garbage first if that matters. */
@@ -65,7 +90,16 @@ final class StateSpace {
     }
 
     static StateSpace explore(Semantics semantics, Limits limits) {
-        StateSpace s = new StateSpace(semantics, limits);
+        return explore(semantics, limits, () -> false);
+    }
+
+    /**
+     * Explores until done, a limit is reached, or {@code cancel} answers true or the thread is interrupted
+     * (both looked at every {@link #CANCEL_CHECK_INTERVAL} states; the interrupt flag is left set). A
+     * cancelled graph is incomplete with stop reason {@link #CANCELLED}.
+     */
+    static StateSpace explore(Semantics semantics, Limits limits, BooleanSupplier cancel) {
+        StateSpace s = new StateSpace(semantics, limits, cancel);
         long start = System.nanoTime();
         long cpuStart = threadCpuNanos();
         try {
@@ -86,68 +120,128 @@ final class StateSpace {
         return bean.isCurrentThreadCpuTimeSupported() ? bean.getCurrentThreadCpuTime() : -1;
     }
 
+    private boolean cancelled() {
+        return Thread.currentThread().isInterrupted() || cancel.getAsBoolean();
+    }
+
     private void run() {
-        table = new long[1024];
-        tableMask = table.length - 1;
-        bytes = table.length * 8L;
+        int tc = semantics.transitionCount();
+        long tableBytes = ((long) MIN_SLOTS * stride + BASE) * 8;
+        if (!fits(tableBytes)) {
+            stop(0, "max-memory is too small for the hash table");
+            return;
+        }
+        table = new long[MIN_SLOTS * stride + BASE];
+        slotMask = MIN_SLOTS - 1;
+        bytes = tableBytes;
+        // one block's successors: room for BLOCK states of a typical net, and always for one state's worst case
+        long worst = (long) Math.max(1, tc);
+        long capacity = Math.max(worst, BLOCK_SUCCESSORS);
+        long bufferBytes = capacity * (8L * words + 8) + (BLOCK + 1) * 4L;
+        if (!fits(bufferBytes) || capacity * words > Integer.MAX_VALUE - 8) {
+            stop(0, "max-memory is too small for the successor buffer");
+            return;
+        }
+        bytes += bufferBytes;
         if (!addStatePage() || !addEdgePage()) {
             stop(0, "max-memory is too small for one page of states");
             return;
         }
+        long[] succ = new long[(int) (capacity * words)];
+        int[] succT = new int[(int) capacity];
+        int[] succH = new int[(int) capacity];
+        int[] first = new int[BLOCK + 1];
         long[] cur = new long[words];
-        long[] next = new long[words];
-        long[] mask = new long[semantics.transitionWords()];
         semantics.initial(cur);
-        insert(cur, NONE, NONE, hash(cur, words));
+        int h0 = hash(cur, 0, words);
+        insert(cur, 0, NONE, NONE, h0, freeSlot(h0));
         long e = 0;
-        for (int s = 0; s < count; s++) {
-            marking(s, cur);
-            setEdgeStart(s, e);
-            semantics.candidates(cur, mask);
-            for (int mw = 0; mw < mask.length; mw++) {
-                long bits = mask[mw];
-                while (bits != 0) {
-                    int t = (mw << 6) + Long.numberOfTrailingZeros(bits);
-                    bits &= bits - 1;
-                    if (!semantics.isEnabled(cur, t)) {
-                        continue;
-                    }
-                    System.arraycopy(cur, 0, next, 0, words);
-                    if (!semantics.fire(next, t)) {
-                        overflowState = s;
-                        stop(s, "a token count exceeds the counter width (a place may be unbounded)");
-                        return;
-                    }
-                    int h = hash(next, words);
-                    int target = lookup(next, h);
-                    if (target == NONE) {
+        long sink = 0;
+        int nextCheck = CANCEL_CHECK_INTERVAL;
+        for (int s = 0; s < count; ) {
+            if (s >= nextCheck) {
+                nextCheck += CANCEL_CHECK_INTERVAL;
+                if (cancelled()) {
+                    stop(s, CANCELLED);
+                    return;
+                }
+            }
+            // 1. the successors of a block of discovered states, into one buffer
+            int n = 0;
+            int used = 0;
+            int overflow = -1;
+            while (n < BLOCK && s + n < count && capacity - used >= worst) {
+                marking(s + n, cur);
+                int k = semantics.successors(cur, succ, succT, used);
+                if (k < 0) {
+                    overflow = s + n;
+                    break;
+                }
+                first[n++] = used;
+                used += k;
+            }
+            first[n] = used;
+            // 2. hash them and touch their home slots in one tight loop: the cache misses overlap
+            int mask = slotMask;
+            long[] tab = table;
+            for (int i = 0; i < used; i++) {
+                int h = hash(succ, i * words, words);
+                succH[i] = h;
+                int at = BASE + (h & mask) * stride;
+                // the home slot's line and the next one, where linear probing usually ends
+                sink += tab[at] + tab[Math.min(at + 8, tab.length - 1)];
+            }
+            // 3. look each one up (now in cache) and insert the new ones, in order: numbering is BFS order
+            for (int j = 0; j < n; j++, s++) {
+                setEdgeStart(s, e);
+                int from = first[j];
+                int to = first[j + 1];
+                if (!ensureEdgeCapacity(e + (to - from))) {
+                    stop(s, "max-memory reached after " + count + " states (edges)");
+                    return;
+                }
+                for (int i = from; i < to; i++) {
+                    int off = i * words;
+                    int h = succH[i];
+                    int slot = probe(succ, off, h);
+                    int target;
+                    if (slot >= 0) {
+                        target = (int) table[BASE + slot * stride] - 1;
+                    } else {
                         if (count >= maxStates) {
                             stop(s, "max-states (" + maxStates + ") reached");
                             return;
                         }
+                        int probed = slotMask;
                         if (!ensureStateCapacity()) {
                             stop(s, "max-memory reached after " + count + " states");
                             return;
                         }
-                        target = insert(next, s, t, h);
+                        int free = slotMask == probed ? -1 - slot : freeSlot(h);
+                        target = insert(succ, off, s, succT[i], h, free);
                     }
-                    if (e >= (long) edgePages << EDGE_PAGE_BITS && (e >= MAX_EDGES || !addEdgePage())) {
-                        stop(s, "max-memory reached after " + count + " states (edges)");
-                        return;
-                    }
-                    edgeTarget[(int) (e >>> EDGE_PAGE_BITS)][(int) (e & EDGE_PAGE_MASK)] = target;
-                    edgeTransition[(int) (e >>> EDGE_PAGE_BITS)][(int) (e & EDGE_PAGE_MASK)] = t;
+                    int page = (int) (e >>> EDGE_PAGE_BITS);
+                    int at = (int) (e & EDGE_PAGE_MASK);
+                    edgeTarget[page][at] = target;
+                    edgeTransition[page][at] = succT[i];
                     e++;
                 }
+                if (s + 1 >= (long) statePages << PAGE_BITS && !addStatePage()) {
+                    stop(s, "max-memory reached after " + count + " states");
+                    return;
+                }
+                setEdgeStart(s + 1, e);
+                edgeCount = e;
+                expanded = s + 1;
             }
-            if (s + 1 >= (long) statePages << PAGE_BITS && !addStatePage()) {
-                stop(s, "max-memory reached after " + count + " states");
+            if (overflow >= 0) {
+                setEdgeStart(s, e);
+                overflowState = overflow;
+                stop(overflow, "a token count exceeds the counter width (a place may be unbounded)");
                 return;
             }
-            setEdgeStart(s + 1, e);
-            edgeCount = e;
-            expanded = s + 1;
         }
+        touched = sink;
         complete = true;
     }
 
@@ -187,6 +281,15 @@ final class StateSpace {
         return true;
     }
 
+    private boolean ensureEdgeCapacity(long edges) {
+        while (edges > (long) edgePages << EDGE_PAGE_BITS) {
+            if (edges > MAX_EDGES || !addEdgePage()) {
+                return false;
+            }
+        }
+        return true;
+    }
+
     private boolean addEdgePage() {
         long pageBytes = EDGE_PAGE * 8L;
         if (!fits(pageBytes)) {
@@ -208,80 +311,91 @@ final class StateSpace {
             return false;
         }
         // load factor at most 0.7; growing needs the old and the new table at once
-        if ((long) count * 10 >= (long) table.length * 7) {
-            if (table.length >= 1 << 30 || !fits(table.length * 16L)) {
+        long slots = (long) slotMask + 1;
+        if ((long) count * 10 >= slots * 7) {
+            long newBytes = (slots * 2 * stride + BASE) * 8;
+            if (slots * 2 * stride + BASE > Integer.MAX_VALUE - 8 || !fits(newBytes)) {
                 return false;
             }
-            rehash(table.length * 2);
+            rehash((int) (slots * 2));
         }
         return true;
     }
 
-    private void rehash(int size) {
+    private void rehash(int slots) {
         long[] old = table;
-        table = new long[size];
-        tableMask = size - 1;
-        bytes += (long) (size - old.length) * 8;
-        for (long entry : old) {
+        long[] next = new long[slots * stride + BASE];
+        int mask = slots - 1;
+        for (int from = BASE; from < old.length; from += stride) {
+            long entry = old[from];
             if (entry != 0) {
-                int slot = (int) (entry >>> 32) & tableMask;
-                while (table[slot] != 0) {
-                    slot = (slot + 1) & tableMask;
+                int slot = (int) (entry >>> 32) & mask;
+                while (next[BASE + slot * stride] != 0) {
+                    slot = (slot + 1) & mask;
                 }
-                table[slot] = entry;
+                System.arraycopy(old, from, next, BASE + slot * stride, words + 1);
             }
         }
+        bytes += (long) (next.length - old.length) * 8;
+        table = next;
+        slotMask = mask;
     }
 
-    private static int hash(long[] m, int words) {
+    private static int hash(long[] m, int off, int words) {
         long h = 0x9E3779B97F4A7C15L;
         for (int w = 0; w < words; w++) {
-            h = (h ^ m[w]) * 0xBF58476D1CE4E5B9L;
+            h = (h ^ m[off + w]) * 0xBF58476D1CE4E5B9L;
             h ^= h >>> 31;
         }
         return (int) (h ^ (h >>> 32));
     }
 
-    private int lookup(long[] m, int h) {
-        int slot = h & tableMask;
+    /** The slot holding the marking {@code m[off .. off + words)}, or {@code -1 - s} for the empty slot s ending the search. */
+    private int probe(long[] m, int off, int h) {
+        final long[] t = table;
+        final int stride = this.stride;
+        final int words = this.words;
+        int slot = h & slotMask;
         while (true) {
-            long entry = table[slot];
+            int base = BASE + slot * stride;
+            long entry = t[base];
             if (entry == 0) {
-                return NONE;
+                return -1 - slot;
             }
             if ((int) (entry >>> 32) == h) {
-                int idx = (int) entry - 1;
-                if (equalsAt(idx, m)) {
-                    return idx;
+                boolean same = true;
+                for (int w = 0; w < words; w++) {
+                    if (t[base + 1 + w] != m[off + w]) {
+                        same = false;
+                        break;
+                    }
+                }
+                if (same) {
+                    return slot;
                 }
             }
-            slot = (slot + 1) & tableMask;
+            slot = (slot + 1) & slotMask;
         }
     }
 
-    private boolean equalsAt(int idx, long[] m) {
-        long[] page = arena[idx >>> PAGE_BITS];
-        int base = (idx & PAGE_MASK) * words;
-        for (int w = 0; w < words; w++) {
-            if (page[base + w] != m[w]) {
-                return false;
-            }
+    private int freeSlot(int h) {
+        int slot = h & slotMask;
+        while (table[BASE + slot * stride] != 0) {
+            slot = (slot + 1) & slotMask;
         }
-        return true;
+        return slot;
     }
 
-    private int insert(long[] m, int from, int transition, int h) {
+    private int insert(long[] m, int off, int from, int transition, int h, int slot) {
         int idx = count++;
         int page = idx >>> PAGE_BITS;
-        int off = idx & PAGE_MASK;
-        System.arraycopy(m, 0, arena[page], off * words, words);
-        parent[page][off] = from;
-        parentTransition[page][off] = transition;
-        int slot = h & tableMask;
-        while (table[slot] != 0) {
-            slot = (slot + 1) & tableMask;
-        }
-        table[slot] = ((long) h << 32) | (idx + 1L);
+        int at = idx & PAGE_MASK;
+        System.arraycopy(m, off, arena[page], at * words, words);
+        parent[page][at] = from;
+        parentTransition[page][at] = transition;
+        int base = BASE + slot * stride;
+        table[base] = ((long) h << 32) | (idx + 1L);
+        System.arraycopy(m, off, table, base + 1, words);
         return idx;
     }
 
