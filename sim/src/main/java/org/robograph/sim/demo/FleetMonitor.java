@@ -54,7 +54,8 @@ public final class FleetMonitor implements AutoCloseable {
         Double lastVisitAt;
     }
 
-    private FleetMonitor(JipcClient client, Scenario scenario, DoubleSupplier now) {
+    /** {@code client} null: fed by the caller (tests), closing does nothing. */
+    FleetMonitor(JipcClient client, Scenario scenario, DoubleSupplier now) {
         this.client = client;
         this.scenario = scenario;
         this.now = now;
@@ -85,7 +86,7 @@ public final class FleetMonitor implements AutoCloseable {
         return s < 0 ? name : name.substring(0, s);
     }
 
-    private synchronized void pose(String robot, Map<String, Object> d) {
+    synchronized void pose(String robot, Map<String, Object> d) {
         RobotState s = robots.get(robot);
         if (s != null) {
             s.x = num(d.get("x"));
@@ -101,7 +102,7 @@ public final class FleetMonitor implements AutoCloseable {
         }
     }
 
-    private synchronized void status(Map<String, Object> d) {
+    synchronized void status(Map<String, Object> d) {
         String robot = root(String.valueOf(d.get("dispatcher")));
         if (TRACE) {
             System.err.printf(Locale.ROOT, "trace t=%.2f %s %s %s %s %s %s%n", now.getAsDouble(), d.get("dispatcher"), d.get("kind"),
@@ -285,7 +286,7 @@ public final class FleetMonitor implements AutoCloseable {
         return nearest;
     }
 
-    private synchronized void alarm(Map<String, Object> d) {
+    synchronized void alarm(Map<String, Object> d) {
         double x = num(d.get("x"));
         double y = num(d.get("y"));
         Map<String, Object> a = new LinkedHashMap<>();
@@ -317,7 +318,7 @@ public final class FleetMonitor implements AutoCloseable {
         alarms.add(a);
     }
 
-    private synchronized void investigated(String robot, Map<String, Object> d) {
+    synchronized void investigated(String robot, Map<String, Object> d) {
         for (Map<String, Object> a : alarms) {
             if (robot.equals(a.get("assigned")) && a.get("doneAt") == null) {
                 double t = now.getAsDouble();
@@ -411,6 +412,8 @@ public final class FleetMonitor implements AutoCloseable {
 
     @Override
     public void close() {
-        client.close();
+        if (client != null) {
+            client.close();
+        }
     }
 }
