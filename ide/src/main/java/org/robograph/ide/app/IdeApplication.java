@@ -44,7 +44,10 @@ public final class IdeApplication extends Application {
         options.file().ifPresent(editor::open);
         MainViewModel vm = new MainViewModel(editor, options);
         MainView view = new MainView(vm);
-        options.monitor().ifPresent(a -> vm.monitor().connect(a, "ide/monitor", Optional.ofNullable(System.getenv("ROBOGRAPH_TOKEN"))));
+        options.monitor().ifPresent(a -> {
+            Optional.ofNullable(System.getenv("ROBOGRAPH_TOKEN")).ifPresent(vm.monitor().tokenProperty()::set);
+            vm.monitor().connectWithSettings();
+        });
         stage.setScene(new Scene(view, 1200, 800));
         stage.titleProperty().bind(vm.titleProperty());
         stage.setOnCloseRequest(e -> {

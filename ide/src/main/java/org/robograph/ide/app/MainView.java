@@ -21,7 +21,7 @@ public final class MainView extends BorderPane {
         editorView = new EditorView(vm.editor());
         views.put(Mode.EDITOR, editorView);
         views.put(Mode.PLAY_LOGGER, new PlaybackView(vm.playback()));
-        views.put(Mode.MONITOR, new MonitorView(vm.monitor(), vm.options().monitor().orElse("127.0.0.1:7000")));
+        views.put(Mode.MONITOR, new MonitorView(vm.monitor()));
         for (Mode m : Mode.values()) {
             if (!m.available()) {
                 views.put(m, new PlaceholderView(m, vm.placeholderText(m)));

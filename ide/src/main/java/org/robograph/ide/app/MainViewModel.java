@@ -5,6 +5,7 @@ import javafx.beans.property.SimpleObjectProperty;
 import javafx.beans.property.SimpleStringProperty;
 import javafx.beans.property.StringProperty;
 import org.robograph.ide.editor.EditorViewModel;
+import org.robograph.ide.monitor.BrokerSettingsStore;
 import org.robograph.ide.monitor.MonitorViewModel;
 import org.robograph.ide.playback.PlaybackViewModel;
 
@@ -18,13 +19,20 @@ public final class MainViewModel {
     private final MonitorViewModel monitor;
 
     public MainViewModel(EditorViewModel editor, StartOptions options) {
-        this(editor, options, javafx.application.Platform::runLater);
+        this(editor, options, javafx.application.Platform::runLater, BrokerSettingsStore.inUserHome());
     }
 
     /** {@code ui}: how broker events reach the monitor's state (the FX thread in the application). */
     public MainViewModel(EditorViewModel editor, StartOptions options, java.util.concurrent.Executor ui) {
+        this(editor, options, ui, BrokerSettingsStore.inMemory());
+    }
+
+    /** {@code settings}: where the monitor remembers its broker address, name and token. */
+    public MainViewModel(EditorViewModel editor, StartOptions options, java.util.concurrent.Executor ui,
+                         BrokerSettingsStore settings) {
         this.editor = editor;
-        this.monitor = new MonitorViewModel(ui);
+        this.monitor = new MonitorViewModel(ui, settings);
+        options.monitor().ifPresent(monitor.addressProperty()::set);
         this.options = options;
         mode.set(options.initialMode());
         if (!options.logs().isEmpty()) {

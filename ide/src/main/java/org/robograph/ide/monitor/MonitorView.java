@@ -33,7 +33,8 @@ import org.robograph.nets.model.Transition;
 /**
  * The Monitor mode: connect bar, a tab per instance (grouped per dispatcher: tabs ordered by dispatcher)
  * with the live marking and the last fired transition, the queue of each dispatcher, the variables of the
- * selected instance and "why isn't it firing?" for a chosen transition.
+ * selected instance, "why isn't it firing?" for a chosen transition with the inspector of the messages it
+ * waits for, and the operator's actions ({@link OperatorBar}). The connect bar edits the remembered settings.
  */
 public final class MonitorView extends BorderPane {
     private final MonitorViewModel vm;
@@ -43,22 +44,25 @@ public final class MonitorView extends BorderPane {
     private final TableView<Map.Entry<String, Object>> vars = new TableView<>();
     private final ComboBox<String> transition = new ComboBox<>();
     private final TextArea why = new TextArea();
+    private final InspectorTable inspector = new InspectorTable();
 
-    public MonitorView(MonitorViewModel vm, String initialAddress) {
+    public MonitorView(MonitorViewModel vm) {
         this.vm = vm;
         setId("monitor");
-        TextField address = new TextField(initialAddress);
+        TextField address = new TextField();
         address.setId("monitor-address");
         address.setPromptText("host:port");
-        TextField name = new TextField("ide/monitor");
+        address.textProperty().bindBidirectional(vm.addressProperty());
+        TextField name = new TextField();
         name.setId("monitor-name");
+        name.textProperty().bindBidirectional(vm.nameProperty());
         PasswordField token = new PasswordField();
         token.setId("monitor-token");
         token.setPromptText("token (optional)");
+        token.textProperty().bindBidirectional(vm.tokenProperty());
         Button connect = new Button("Connect");
         connect.setId("monitor-connect");
-        connect.setOnAction(e -> vm.connect(address.getText(), name.getText(),
-                token.getText().isBlank() ? Optional.empty() : Optional.of(token.getText())));
+        connect.setOnAction(e -> vm.connectWithSettings());
         Label status = new Label();
         status.setId("monitor-status");
         status.textProperty().bind(vm.statusProperty());
@@ -75,17 +79,21 @@ public final class MonitorView extends BorderPane {
         vars.getColumns().add(v);
         transition.setId("monitor-why-transition");
         transition.setPromptText("transition");
-        transition.setOnAction(e -> explain());
+        transition.setOnAction(e -> {
+            current().ifPresent(i -> vm.refresh(i.dispatcher())); // timers and queue as they are now
+            explain();
+        });
         why.setId("monitor-why");
         why.setEditable(false);
         why.setWrapText(true);
         VBox right = new VBox(4, new Label("Queues (serial / suspended / queued)"), queues, new Label("Variables"), vars,
-                new Label("Why isn't it firing?"), transition, why);
+                new Label("Why isn't it firing?"), transition, why, new Label("Last messages it waits for"), inspector);
         VBox.setVgrow(vars, Priority.ALWAYS);
         SplitPane center = new SplitPane(tabs, right);
         center.setOrientation(Orientation.HORIZONTAL);
         center.setDividerPositions(0.68);
         setCenter(center);
+        setBottom(new OperatorBar(vm, this::current));
 
         vm.instances().addListener((ListChangeListener<MonitoredInstance>) c -> refresh());
         vm.queues().addListener((MapChangeListener<String, DispatcherQueue>) c -> refreshQueues());
@@ -138,7 +146,10 @@ public final class MonitorView extends BorderPane {
 
     private void explain() {
         String t = transition.getValue();
-        why.setText(t == null ? "" : current().map(i -> vm.whyNotFiring(i, t)).orElse(""));
+        Optional<MonitoredInstance> i = current();
+        why.setText(t == null ? "" : i.map(x -> vm.whyNotFiring(x, t)).orElse(""));
+        inspector.show(t == null ? java.util.List.of()
+                : i.flatMap(vm::why).map(w -> w.awaited(t)).orElse(java.util.List.of()));
     }
 
     private final class InstanceTab {

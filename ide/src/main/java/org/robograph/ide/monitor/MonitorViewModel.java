@@ -50,10 +50,52 @@ public final class MonitorViewModel implements AutoCloseable {
     private final Set<String> snapshotAgain = new HashSet<>();
     private final Map<String, Long> lastSeq = new HashMap<>();
     private final SeenMessages seen = new SeenMessages();
+    private final StringProperty actionResult = new SimpleStringProperty("");
     private JipcClient client;
+    private OperatorActions actions;
 
+    private final BrokerSettingsStore settingsStore;
+    private final StringProperty address = new SimpleStringProperty();
+    private final StringProperty clientName = new SimpleStringProperty();
+    private final StringProperty token = new SimpleStringProperty();
+
+    /** Settings kept in memory only (tests, tools). */
     public MonitorViewModel(Executor ui) {
+        this(ui, BrokerSettingsStore.inMemory());
+    }
+
+    /** {@code settings}: where the address, name and token are remembered across sessions. */
+    public MonitorViewModel(Executor ui, BrokerSettingsStore settings) {
         this.ui = ui;
+        this.settingsStore = settings;
+        BrokerSettings s = settings.load().orElse(BrokerSettings.DEFAULTS);
+        address.set(s.address());
+        clientName.set(s.name());
+        token.set(s.token());
+    }
+
+    /** The connect bar's fields, filled from the remembered settings. */
+    public StringProperty addressProperty() {
+        return address;
+    }
+
+    public StringProperty nameProperty() {
+        return clientName;
+    }
+
+    public StringProperty tokenProperty() {
+        return token;
+    }
+
+    /** Connects with the connect bar's fields and remembers them for the next session. */
+    public CompletableFuture<Void> connectWithSettings() {
+        BrokerSettings s = new BrokerSettings(address.get(), clientName.get(), token.get());
+        try {
+            settingsStore.save(s);
+        } catch (java.io.UncheckedIOException e) {
+            ui.execute(() -> status.set(e.getMessage()));
+        }
+        return connect(s.address(), s.name(), s.tokenIfAny());
     }
 
     /** {@code host:port} as typed or given to {@code --monitor}; a bad address sets the status. */
@@ -73,6 +115,7 @@ public final class MonitorViewModel implements AutoCloseable {
         JipcClient.Builder b = JipcClient.builder().address(host, port).name(name);
         token.ifPresent(b::token);
         client = b.build();
+        actions = new OperatorActions(client, ui);
         ui.execute(() -> status.set("Connecting to " + host + ":" + port + " as " + name + "..."));
         return client.connect().whenComplete((ok, err) -> {
             if (err != null) {
@@ -81,6 +124,7 @@ public final class MonitorViewModel implements AutoCloseable {
         }).thenRun(() -> {
             client.subscribe(STATUS, m -> ui.execute(() -> onStatus(m)));
             client.subscribe(END, m -> ui.execute(() -> onEnd(m)));
+            actions.listen();
             // when each type was last seen, for "why isn't it firing?" (kept off the UI thread)
             client.subscribe("*", m -> seen.note(new SeenMessage(m.type(), m.from(), Instant.ofEpochMilli(m.timestamp()),
                     m.data())));
@@ -110,6 +154,55 @@ public final class MonitorViewModel implements AutoCloseable {
 
     public StringProperty statusProperty() {
         return status;
+    }
+
+    /** What became of the last operator action (accepted, rejected with the reason, refused by the broker). */
+    public StringProperty actionResultProperty() {
+        return actionResult;
+    }
+
+    /**
+     * Cancels a task: {@code Cancel_Petri_Net} to its dispatcher; {@code priority} outranks a task the
+     * monitor does not own. Completes with the outcome, also shown in {@link #actionResultProperty()}.
+     */
+    public CompletableFuture<OperatorActions.Outcome> cancelTask(MonitoredInstance instance, Optional<Integer> priority) {
+        if (actions == null) {
+            return CompletableFuture.completedFuture(report(new OperatorActions.Outcome(false, "Not connected.")));
+        }
+        actionResult.set("Cancelling '" + instance.id() + "' on " + instance.dispatcher() + "...");
+        return actions.cancel(instance.dispatcher(), TaskRequests.cancel(instance.id(), priority,
+                "cancelled by the operator (" + client.name() + ")")).thenApply(this::report);
+    }
+
+    /**
+     * Starts a task: {@code Run_Petri_Net} to a dispatcher with the arguments as typed
+     * ({@link TaskRequests#parseArgs}); a blank id gets a fresh one. Completes with the outcome.
+     */
+    public CompletableFuture<OperatorActions.Outcome> startTask(String dispatcher, String net, String id, String args,
+                                                                int priority, String mode) {
+        if (actions == null) {
+            return CompletableFuture.completedFuture(report(new OperatorActions.Outcome(false, "Not connected.")));
+        }
+        Map<String, Object> parsed;
+        try {
+            parsed = TaskRequests.parseArgs(args);
+        } catch (IllegalArgumentException e) {
+            return CompletableFuture.completedFuture(report(new OperatorActions.Outcome(false,
+                    "Arguments not understood: " + e.getMessage())));
+        }
+        String taskId = id == null || id.isBlank() ? actions.newId() : id.strip();
+        actionResult.set("Starting " + net + " '" + taskId + "' on " + dispatcher + "...");
+        return actions.start(dispatcher, TaskRequests.run(net, taskId, parsed, priority, mode)).thenApply(this::report);
+    }
+
+    private OperatorActions.Outcome report(OperatorActions.Outcome o) {
+        actionResult.set(o.text());
+        return o;
+    }
+
+    /** The names of the nets the dispatchers reported loaded (for the start form). */
+    public List<String> knownNets() {
+        return hashByName.keySet().stream().sorted().toList();
     }
 
     public Optional<MonitoredInstance> instance(String dispatcher, String id) {
@@ -225,6 +318,9 @@ public final class MonitorViewModel implements AutoCloseable {
                 before == null ? "" : before.owner(), before == null ? 0 : before.priority(), seq,
                 before == null ? Map.of() : before.params(), before == null ? Map.of() : before.timers(),
                 before == null ? time : before.timersAt(), time, System.currentTimeMillis()));
+        if (kind.equals("ended")) {
+            actions.onEnded(dispatcher, id, String.valueOf(d.get("status")));
+        }
         if (!kind.equals("fired") || hash.isEmpty()) {
             attach(dispatcher); // queue, owner, priority and new nets come with the snapshot
         }
