@@ -61,8 +61,9 @@ public final class BaseServer extends RobotModule {
 
     @Override
     protected void onStart() {
-        define("odometry", Map.of("x", "number", "y", "number", "theta", "number", "v", "number", "w", "number"),
-                List.of("x", "y", "theta"), true, "Wheel odometry in the odometry frame (starts at 0,0,0): m, rad, m/s, rad/s.");
+        define("odometry", Map.of("x", "number", "y", "number", "theta", "number", "v", "number", "w", "number", "t", "number"),
+                List.of("x", "y", "theta"), true,
+                "Wheel odometry in the odometry frame (starts at 0,0,0): m, rad, m/s, rad/s; t: robot time of the encoder reading, s.");
         define("motor_status", Map.of("left_stalled", "boolean", "right_stalled", "boolean", "emergency_stop", "boolean"),
                 List.of(), false, "Motor controller flags, on change.");
         define("bumpers", Map.of("pressed", "list", "emergency_stop", "boolean"), List.of("pressed"), false,
@@ -159,6 +160,7 @@ public final class BaseServer extends RobotModule {
                 d.put("theta", fine(odometry.theta()));
                 d.put("v", fine(odometry.v()));
                 d.put("w", fine(odometry.w()));
+                d.put("t", fine(t));
                 execute(() -> publish("odometry", d));
             }
         } else if (m instanceof DeviceMessage.MotorStatus s && !s.equals(lastMotor)) {

@@ -19,14 +19,17 @@ import org.robograph.jipc.client.Message;
  * {@code navigator_plan} with a {@link PathFollower} at 20 Hz of robot time (a late tick is skipped, not
  * made up), publishing {@code velocity_command{v,w}}, and ends with {@code autonomous_stopped{reached, reason}}: reached at
  * the goal; not reached at the end of an inexact plan, when blocked, or on {@code stop_robot} (which
- * also stops the robot when nothing is running). Without a fresh {@code robot_pose} ({@link #POSE_STALE}) it commands a stop.
+ * also stops the robot when nothing is running). Without a fresh {@code robot_pose} ({@link #POSE_STALE}) it commands a
+ * stop; a fresh one is carried forward to now with the last command, to make up for its latency.
  */
 public final class FollowPathModule extends RobotModule {
     public static final Duration PERIOD = Duration.ofMillis(50);
     /**
-     * A pose older than this (robot time) is not driven on. Poses come at 20 Hz while the robot moves and
-     * 4 Hz while it stands (the base's odometry rate), and the pose has three broker hops behind it, which
-     * at 20x simulated speed on a loaded machine can take a simulated half second.
+     * A pose older than this (robot time, from its {@code t}: when the odometry it comes from was read) is
+     * not driven on. Poses come at 20 Hz while the robot moves and 4 Hz while it stands (the base's
+     * odometry rate), and a pose has three broker hops behind it, which at 20x simulated speed on a loaded
+     * machine can take a simulated half second. A younger pose is driven on as predicted to now with the
+     * last command ({@link #predict}).
      */
     public static final double POSE_STALE = 1.0;
 
@@ -34,6 +37,7 @@ public final class FollowPathModule extends RobotModule {
     private final PathFollower.Tuning tuning;
     private Optional<Map<String, Object>> plan = Optional.empty();
     private RobotPose pose;
+    private PathFollower.Command commanded = PathFollower.Command.STOP;
     private double poseAt = Double.NEGATIVE_INFINITY;
     private PathFollower.Sonar sonar = PathFollower.Sonar.NONE;
     private PathFollower follower;
@@ -56,7 +60,7 @@ public final class FollowPathModule extends RobotModule {
         on("navigator_plan", m -> plan = Boolean.TRUE.equals(m.data().get("ok")) ? Optional.of(m.data()) : Optional.empty());
         on("robot_pose", m -> {
             pose = new RobotPose(number(m.data(), "x", 0), number(m.data(), "y", 0), number(m.data(), "theta", 0));
-            poseAt = now();
+            poseAt = Math.min(now(), number(m.data(), "t", now()));
         });
         on("sonar", this::onSonar);
         on("follow_path", m -> begin());
@@ -106,11 +110,13 @@ public final class FollowPathModule extends RobotModule {
         if (follower == null) {
             return;
         }
-        if (pose == null || now() - poseAt > POSE_STALE) {
+        double age = now() - poseAt;
+        if (pose == null || age > POSE_STALE) {
             command(PathFollower.Command.STOP);
             return;
         }
-        PathFollower.Output out = follower.update(pose.x(), pose.y(), pose.theta(), sonar, now());
+        RobotPose at = predict(pose, commanded, age);
+        PathFollower.Output out = follower.update(at.x(), at.y(), at.theta(), sonar, now());
         switch (out.status()) {
             case FOLLOWING -> command(out.command());
             case REACHED -> {
@@ -127,7 +133,22 @@ public final class FollowPathModule extends RobotModule {
     }
 
     private void command(PathFollower.Command c) {
+        commanded = c;
         publish("velocity_command", Map.of("v", fine(c.v()), "w", fine(c.w())));
+    }
+
+    /**
+     * Where the robot is now if it was at {@code p} {@code age} seconds ago and has since driven the last
+     * command: the pose comes through three broker hops (odometry, localisation), and driving on where the
+     * robot was makes the loop overshoot and weave, the more the faster the simulation runs.
+     */
+    static RobotPose predict(RobotPose p, PathFollower.Command c, double age) {
+        if (age <= 0 || (c.v() == 0 && c.w() == 0)) {
+            return p;
+        }
+        double mid = p.theta() + c.w() * age / 2;
+        return new RobotPose(p.x() + c.v() * age * Math.cos(mid), p.y() + c.v() * age * Math.sin(mid),
+                PathFollower.normalize(p.theta() + c.w() * age));
     }
 
     private void stop(boolean reached, String reason) {

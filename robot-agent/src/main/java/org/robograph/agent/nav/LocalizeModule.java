@@ -46,8 +46,8 @@ public final class LocalizeModule extends RobotModule {
 
     @Override
     protected void onStart() {
-        define("robot_pose", Map.of("x", "number", "y", "number", "theta", "number"), List.of("x", "y", "theta"), true,
-                "The robot's estimated pose on the map: m, m, rad.");
+        define("robot_pose", Map.of("x", "number", "y", "number", "theta", "number", "t", "number"), List.of("x", "y", "theta"),
+                true, "The robot's estimated pose on the map: m, m, rad; t: robot time of the odometry it is from, s.");
         on("odometry", this::onOdometry);
         if (correct) {
             on("ground_truth", this::onTruth);
@@ -63,6 +63,9 @@ public final class LocalizeModule extends RobotModule {
         d.put("x", fine(p.x()));
         d.put("y", fine(p.y()));
         d.put("theta", fine(p.theta()));
+        if (m.data().get("t") instanceof Number t) {
+            d.put("t", t);
+        }
         publish("robot_pose", d);
     }
 

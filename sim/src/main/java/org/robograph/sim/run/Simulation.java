@@ -35,6 +35,14 @@ import org.robograph.sim.world.World;
  * while they do not (a robot standing in an empty room). Anything that touches the world from another
  * thread goes through {@link #call(Function)}, which runs it between two steps. A paced loop reports how
  * late each step is ({@link #onStepLateness(LongConsumer)}).
+ *
+ * <p>A paced simulation with clients does not run further ahead of the bus than the robots' control loops
+ * tolerate: the first robot's {@code robot/sim} publishes the simulated time ({@code sim_clock{t}}, every
+ * {@link #PROBE_PERIOD}) and reads it back through the broker; while the last one back is more than
+ * {@link #MAX_AHEAD_OF_BUS} old, the loop waits (up to a wall second at a time) and its clock's schedule
+ * slips by the wait ({@link #busWait()}). At 20x a broker hop of 10 ms of wall time is a fifth of a second of
+ * robot time; on a busy machine hops take longer, and without this the robots would drive on poses and
+ * sonar a second old (stale: stop and go) while the world moves on.
  */
 public final class Simulation implements AutoCloseable {
     public static final double DT = 0.01;
@@ -42,6 +50,11 @@ public final class Simulation implements AutoCloseable {
     private static final double PUBLISH_PERIOD = 0.1;
     /** Seconds between two {@code ground_truth} of a robot that does not move. */
     public static final double TRUTH_KEEP_ALIVE = 1.0;
+    /** Simulated seconds between two {@code sim_clock} probes. */
+    public static final double PROBE_PERIOD = 0.05;
+    /** How far (simulated seconds) the simulation may run ahead of the latest probe it has read back. */
+    public static final double MAX_AHEAD_OF_BUS = 0.25;
+    public static final String CLOCK_PROBE = "sim_clock";
     /** Seconds between two {@code people} that have not changed. */
     public static final double PEOPLE_KEEP_ALIVE = 0.5;
 
@@ -55,6 +68,10 @@ public final class Simulation implements AutoCloseable {
     private final Map<String, RateGate<Pose>> truthGates = new LinkedHashMap<>();
     private final Map<String, RateGate<List<Map<String, Object>>>> peopleGates = new LinkedHashMap<>();
     private volatile LongConsumer stepLateness = late -> { };
+    private JipcClient probe;
+    private volatile double busTime = Double.NaN;
+    private double nextProbe;
+    private volatile long busWaitNanos;
     private Thread thread;
     private volatile boolean running;
     private volatile Throwable failure;
@@ -105,6 +122,16 @@ public final class Simulation implements AutoCloseable {
                     "required", List.of("x", "y", "theta")), true, "Simulator: the robot's true pose on the map (m, rad), 10 Hz while it moves, 1 Hz while it stands.");
             c.define("people", Map.of("fields", Map.of("people", "list"), "required", List.of("people")), true,
                     "Simulator person detector: [{name, kind, bearing (rad from the heading, + = left), distance (m)}], 10 Hz while it changes, 2 Hz while it does not.");
+            if (probe == null) {
+                c.define(CLOCK_PROBE, Map.of("fields", Map.of("t", "number"), "required", List.of("t")), true,
+                        "Simulator: its simulated time (s), 20 Hz, read back by itself to know how far behind the bus is.");
+                c.subscribe(CLOCK_PROBE, c.name(), true, m -> {
+                    if (m.data().get("t") instanceof Number t) {
+                        busTime = t.doubleValue();
+                    }
+                });
+                probe = c;
+            }
             c.catalog().get(15, TimeUnit.SECONDS);
             clients.add(c);
             SimulatedRobot r = e.getValue();
@@ -157,6 +184,7 @@ public final class Simulation implements AutoCloseable {
         while ((t = tasks.poll()) != null) {
             t.run();
         }
+        awaitBus();
         double now = world.time();
         for (SimulatedRobot r : robots.values()) {
             r.hardware().step(now);
@@ -164,6 +192,10 @@ public final class Simulation implements AutoCloseable {
         world.step(DT);
         stepLateness.accept(clock.advance(STEP));
         time.runDue();
+        if (probe != null && world.time() + 1e-9 >= nextProbe) {
+            nextProbe = world.time() + PROBE_PERIOD;
+            probe.publish(CLOCK_PROBE, Map.of("t", fine(world.time())));
+        }
         if (world.time() + 1e-9 >= nextPublish) {
             nextPublish += PUBLISH_PERIOD;
             publishTruth();
@@ -198,6 +230,29 @@ public final class Simulation implements AutoCloseable {
                 r.client().get().publish("people", Map.of("people", seen));
             }
         }
+    }
+
+    /** Waits while the bus is more than {@link #MAX_AHEAD_OF_BUS} behind (paced loop with clients only). */
+    private void awaitBus() throws InterruptedException {
+        if (probe == null || !running || clock.isVirtual() || Double.isNaN(busTime)
+                || world.time() - busTime <= MAX_AHEAD_OF_BUS) {
+            return;
+        }
+        long start = System.nanoTime();
+        long deadline = start + 1_000_000_000L;
+        while (running && world.time() - busTime > MAX_AHEAD_OF_BUS && System.nanoTime() < deadline) {
+            java.util.concurrent.locks.LockSupport.parkNanos(200_000);
+            if (Thread.interrupted()) {
+                throw new InterruptedException();
+            }
+        }
+        busWaitNanos += System.nanoTime() - start;
+        clock.slipToNow();
+    }
+
+    /** Wall time the loop has waited in all for the bus to catch up (part of the clock's {@code slipped()}). */
+    public Duration busWait() {
+        return Duration.ofNanos(busWaitNanos);
     }
 
     /**

@@ -142,6 +142,22 @@ public final class SimClock {
         return Duration.ofNanos(Math.max(0, behind));
     }
 
+    /**
+     * Slips the schedule so that the clock is on time now, as if it had been paused since the last step
+     * (a paced simulation that waited for something else than the wall clock). No effect on a virtual clock
+     * or when the clock is ahead.
+     */
+    public void slipToNow() {
+        if (isVirtual()) {
+            return;
+        }
+        long behind = wall.nanoTime() - wallStart - (long) (simNanos / speed);
+        if (behind > 0) {
+            wallStart += behind;
+            slippedNanos += behind;
+        }
+    }
+
     /** Wall time the schedule has slipped in all, because the clock was more than the maximum behind. */
     public Duration slipped() {
         return Duration.ofNanos(slippedNanos);
