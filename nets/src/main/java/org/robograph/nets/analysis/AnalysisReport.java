@@ -40,6 +40,11 @@ public record AnalysisReport(
     public static final String PT_ABSTRACTION = "place/transition semantics (integer markings, arc weights);"
             + " guards and triggers, if any, are abstracted as nondeterministic choice";
 
+    /** Whether the analysis was stopped on request ({@link Analyzer.Options#cancelled()} or an interrupt). */
+    public boolean cancelled() {
+        return !complete && Analyzer.CANCELLED.equals(stopReason);
+    }
+
     /** One line per problem found: the reasons for exit status 1. Warnings (races) are not problems. */
     public List<String> problems() {
         List<String> out = new ArrayList<>();

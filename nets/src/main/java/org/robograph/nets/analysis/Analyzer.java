@@ -6,11 +6,9 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
+import java.util.function.BooleanSupplier;
 import java.util.function.Function;
-import org.robograph.nets.model.Action;
 import org.robograph.nets.model.FiringRule;
-import org.robograph.nets.model.NamedExpr;
-import org.robograph.nets.model.Parameter;
 import org.robograph.nets.model.PetriNet;
 import org.robograph.nets.model.Transition;
 import org.robograph.nets.model.Trigger;
@@ -25,22 +23,45 @@ public final class Analyzer {
     public static final int MAX_WITNESSES = 10;
 
     /**
-     * @param library resolves the nets that {@code <run net=...>} actions call, for checking their arguments;
-     *                empty to skip that check
+     * @param library   resolves the nets that {@code <run net=...>} actions call, for checking their arguments
+     *                  and the results their callers expect; empty to skip that check
+     * @param cancelled asked every few thousand states (as is the thread's interrupt flag, which is left
+     *                  set): once it answers true the exploration stops with an incomplete result whose stop
+     *                  reason is {@value #CANCELLED}
      */
-    public record Options(Limits limits, int maxInvariantRows, Optional<Function<String, Optional<PetriNet>>> library) {
+    public record Options(Limits limits, int maxInvariantRows, Optional<Function<String, Optional<PetriNet>>> library,
+                          BooleanSupplier cancelled) {
+        public Options {
+            java.util.Objects.requireNonNull(limits, "limits");
+            java.util.Objects.requireNonNull(library, "library");
+            java.util.Objects.requireNonNull(cancelled, "cancelled");
+        }
+
+        /** Options that are never cancelled (except by interrupting the analysing thread). */
+        public Options(Limits limits, int maxInvariantRows, Optional<Function<String, Optional<PetriNet>>> library) {
+            this(limits, maxInvariantRows, library, () -> false);
+        }
+
         public static Options defaults() {
             return new Options(Limits.DEFAULT, Invariants.DEFAULT_MAX_ROWS, Optional.empty());
         }
 
         public Options withLimits(Limits l) {
-            return new Options(l, maxInvariantRows, library);
+            return new Options(l, maxInvariantRows, library, cancelled);
         }
 
         public Options withLibrary(Function<String, Optional<PetriNet>> resolver) {
-            return new Options(limits, maxInvariantRows, Optional.of(resolver));
+            return new Options(limits, maxInvariantRows, Optional.of(resolver), cancelled);
+        }
+
+        /** Stops the analysis once {@code test} answers true, e.g. {@code flag::get} of an AtomicBoolean. */
+        public Options withCancel(BooleanSupplier test) {
+            return new Options(limits, maxInvariantRows, library, test);
         }
     }
+
+    /** The stop reason of a cancelled analysis; see {@link AnalysisReport#cancelled()}. */
+    public static final String CANCELLED = StateSpace.CANCELLED;
 
     private Analyzer() {
     }
@@ -49,7 +70,7 @@ public final class Analyzer {
     public static AnalysisReport analyzeBinary(PetriNet net, Options options) {
         FiringRule rule = FiringRule.of(net);
         PtNet pt = PtNet.of(net);
-        StateSpace g = StateSpace.explore(new BinarySemantics(rule), options.limits());
+        StateSpace g = StateSpace.explore(new BinarySemantics(rule), options.limits(), options.cancelled());
         List<Race> races = races(g, net, rule);
         return report(g, pt, "binary", AnalysisReport.BINARY_ABSTRACTION, options, races, subnetProblems(net, options));
     }
@@ -75,7 +96,7 @@ public final class Analyzer {
         int bits = allCovered ? Math.max(1, 64 - Long.numberOfLeadingZeros(maxBound)) : 8;
         StateSpace g;
         while (true) {
-            g = StateSpace.explore(new PtSemantics(net, bits), options.limits());
+            g = StateSpace.explore(new PtSemantics(net, bits), options.limits(), options.cancelled());
             if (g.overflowState() < 0 || bits >= 62 || unboundedProof(g) != null) {
                 break;
             }
@@ -389,44 +410,8 @@ public final class Analyzer {
         return "timer " + ((Trigger.OnTimer) trigger).name();
     }
 
-    /**
-     * {@code <run net=...>} actions checked against the called nets: the net exists, every argument names a
-     * declared parameter, every parameter without default gets an argument.
-     */
+    /** {@code <run net=...>} actions checked against the called nets; see {@link SubnetCalls}. */
     static List<String> subnetProblems(PetriNet net, Options options) {
-        if (options.library().isEmpty()) {
-            return List.of();
-        }
-        Function<String, Optional<PetriNet>> library = options.library().get();
-        List<String> out = new ArrayList<>();
-        List<Object[]> calls = new ArrayList<>();
-        net.places().forEach(p -> p.actions().forEach(a -> calls.add(new Object[] {"place '" + p.id() + "'", a})));
-        net.transitions().forEach(t -> t.actions().forEach(a -> calls.add(new Object[] {"transition '" + t.id() + "'", a})));
-        for (Object[] c : calls) {
-            if (!(c[1] instanceof Action.RunNet run)) {
-                continue;
-            }
-            String where = (String) c[0];
-            Optional<PetriNet> callee = library.apply(run.net());
-            if (callee.isEmpty()) {
-                out.add(where + " runs net '" + run.net() + "', which is not in the library");
-                continue;
-            }
-            PetriNet called = callee.get();
-            for (NamedExpr arg : run.args()) {
-                if (called.parameter(arg.name()).isEmpty()) {
-                    out.add(where + " passes argument '" + arg.name() + "' that net '" + run.net()
-                            + "' does not declare (parameters: "
-                            + called.parameters().stream().map(Parameter::name).toList() + ")");
-                }
-            }
-            for (Parameter p : called.parameters()) {
-                boolean given = run.args().stream().anyMatch(a -> a.name().equals(p.name()));
-                if (!given && p.defaultValue().isEmpty()) {
-                    out.add(where + " runs net '" + run.net() + "' without its required parameter '" + p.name() + "'");
-                }
-            }
-        }
-        return out;
+        return options.library().map(library -> SubnetCalls.problems(net, library)).orElse(List.of());
     }
 }
