@@ -55,6 +55,9 @@ public final class DemoCli implements Callable<Integer> {
     @Option(names = "--kill", paramLabel = "ROBOT@SECONDS", description = "kill ROBOT's agent at that simulated time (repeatable), e.g. r3@40")
     List<String> kill = new ArrayList<>();
 
+    @Option(names = "--revive", paramLabel = "ROBOT@SECONDS", description = "start a killed ROBOT's agent again at that simulated time (repeatable): the fleet reinstates it")
+    List<String> revive = new ArrayList<>();
+
     @Option(names = "--lost-after", defaultValue = "" + SurveillanceScenario.LOST_AFTER, paramLabel = "SECONDS",
             description = "simulated seconds without a robot's heartbeat before the fleet gives its route to the nearest robot (default ${DEFAULT-VALUE})")
     double lostAfter;
@@ -108,8 +111,14 @@ public final class DemoCli implements Callable<Integer> {
             Runtime.getRuntime().addShutdownHook(hook);
         }
         try {
-            Map<String, Object> s = new Demo(new Demo.Options(n, scenario, speed, Optional.ofNullable(duration), headless,
-                    port, httpPort, statusEvery, kills(), lostAfter, processes), out).run(stopSignal);
+            Demo.Options options;
+            try {
+                options = new Demo.Options(n, scenario, speed, Optional.ofNullable(duration), headless, port, httpPort,
+                        statusEvery, at(kill, "--kill"), lostAfter, processes, at(revive, "--revive"));
+            } catch (IllegalArgumentException e) {
+                throw new CommandLine.ParameterException(new CommandLine(this), e.getMessage());
+            }
+            Map<String, Object> s = new Demo(options, out).run(stopSignal);
             if (summary != null) {
                 new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT).writeValue(summary.toFile(), s);
                 out.println("summary written to " + summary);
@@ -128,14 +137,14 @@ public final class DemoCli implements Callable<Integer> {
         }
     }
 
-    private Map<String, Double> kills() {
+    private Map<String, Double> at(List<String> values, String option) {
         Map<String, Double> k = new LinkedHashMap<>();
-        for (String s : kill) {
+        for (String s : values) {
             int at = s.indexOf('@');
             try {
                 k.put(s.substring(0, at), Double.parseDouble(s.substring(at + 1)));
             } catch (RuntimeException e) {
-                throw new CommandLine.ParameterException(new CommandLine(this), "--kill: ROBOT@SECONDS, not '" + s + "'");
+                throw new CommandLine.ParameterException(new CommandLine(this), option + ": ROBOT@SECONDS, not '" + s + "'");
             }
         }
         return k;

@@ -197,10 +197,17 @@ public final class DemoPartCli {
         @Option(names = "--can", required = true, paramLabel = "SPEC", description = "socketcand:HOST:PORT")
         String can;
 
+        @Option(names = "--at", paramLabel = "X,Y,RADIANS", description = "start pose (default: the scenario's)")
+        String at;
+
         @Override
         public Integer call() throws Exception {
             Scenario s = common.scenario();
             Pose p = s.starts().get(robot);
+            if (at != null) {
+                String[] v = at.split(",");
+                p = new Pose(Double.parseDouble(v[0]), Double.parseDouble(v[1]), Double.parseDouble(v[2]));
+            }
             if (p == null) {
                 System.err.println("agent: no robot " + robot + " in the scenario " + s.name() + " " + s.robots());
                 return 2;

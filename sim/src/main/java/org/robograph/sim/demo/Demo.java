@@ -49,9 +49,16 @@ public final class Demo {
     /** What to run. {@code duration}: simulated seconds (empty: until stopped). {@code httpPort} 0: any free port. */
     public record Options(int robots, String scenario, double speed, Optional<Double> duration, boolean headless,
                           int brokerPort, int httpPort, double statusEverySeconds, Map<String, Double> kills,
-                          double lostAfter, boolean processes) {
+                          double lostAfter, boolean processes, Map<String, Double> revives) {
         public Options {
             kills = Map.copyOf(kills);
+            revives = Map.copyOf(revives);
+            for (var r : revives.entrySet()) {
+                if (!kills.containsKey(r.getKey()) || kills.get(r.getKey()) >= r.getValue()) {
+                    throw new IllegalArgumentException("--revive " + r.getKey() + "@" + r.getValue()
+                            + ": the robot's agent must be killed (--kill) before it is revived");
+                }
+            }
         }
     }
 
@@ -104,10 +111,7 @@ public final class Demo {
             Map<String, Agent> agents = new LinkedHashMap<>();
             for (String r : scenario.robots()) {
                 Pose p = scenario.starts().get(r);
-                ModuleContext ctx = new ModuleContext(r, host, port, robotToken, sim.robotTime());
-                Agent agent = Agent.start(new Agent.Config(ctx, CanNodes.loopback(sim.robot(r).network()),
-                        WorldMaps.of(scenario.world()), new RobotPose(p.x(), p.y(), p.heading()), RobotGeometry.STANDARD,
-                        true, nets));
+                Agent agent = startAgent(sim, scenario, r, p, host, port, robotToken, nets);
                 open.add(0, agent);
                 agents.put(r, agent);
             }
@@ -117,6 +121,7 @@ public final class Demo {
                 }
             }
             Map<String, Double> kills = new LinkedHashMap<>(options.kills());
+            Map<String, Double> revives = new LinkedHashMap<>(options.revives());
             Optional<String> fleetToken = Optional.of(acl.fleetToken());
             FleetMonitor monitor = FleetMonitor.start(host, port, fleetToken, scenario, sim::time);
             open.add(0, monitor);
@@ -153,6 +158,18 @@ public final class Demo {
                                 sim.time(), k.getKey());
                         monitor.killed(k.getKey(), sim.time());
                         agents.get(k.getKey()).close();
+                    }
+                }
+                for (var k : List.copyOf(revives.entrySet())) {
+                    if (sim.time() >= k.getValue() && !kills.containsKey(k.getKey())) {
+                        revives.remove(k.getKey());
+                        String r = k.getKey();
+                        Pose at = sim.call(s -> s.robot(r).body().pose()).get(10, TimeUnit.SECONDS);
+                        out.printf(Locale.ROOT, "--- t=%6.1f s: starting the agent of %s again%n", sim.time(), r);
+                        Agent agent = startAgent(sim, scenario, r, at, host, port, robotToken, nets);
+                        open.add(0, agent);
+                        agents.put(r, agent);
+                        monitor.revived(r, sim.time());
                     }
                 }
                 if (scenario.endsWithFleetTask() && monitor.fleetTaskEnded()) {
@@ -192,6 +209,13 @@ public final class Demo {
         }
         printSummary(summary);
         return summary;
+    }
+
+    private static Agent startAgent(Simulation sim, Scenario scenario, String r, Pose p, String host, int port,
+                                    Optional<String> token, NetSource nets) throws Exception {
+        ModuleContext ctx = new ModuleContext(r, host, port, token, sim.robotTime());
+        return Agent.start(new Agent.Config(ctx, CanNodes.loopback(sim.robot(r).network()), WorldMaps.of(scenario.world()),
+                new RobotPose(p.x(), p.y(), p.heading()), RobotGeometry.STANDARD, true, nets));
     }
 
     /** The scenario named {@code name} (surveillance | tour) for {@code robots} robots. */

@@ -168,6 +168,7 @@ final class DemoProcesses {
                 agents.put(r, start("agent " + r, dir, concat(List.of("agent", "--robot", r, "--can",
                         "socketcand:127.0.0.1:" + canPorts.get(r)), common, List.of("@" + robotArgs))));
             }
+            Map<String, Double> revives = new LinkedHashMap<>(options.revives());
             Child fleet = start("fleet", dir, concat(List.of("fleet"), common, List.of("@" + fleetArgs)));
             for (Child c : agents.values()) {
                 c.await("ready");
@@ -216,6 +217,20 @@ final class DemoProcesses {
                         monitor.killed(k.getKey(), time.elapsed());
                         agent.killed = true;
                         agent.process.destroyForcibly();
+                    }
+                }
+                for (var k : List.copyOf(revives.entrySet())) {
+                    if (time.elapsed() >= k.getValue() && !kills.containsKey(k.getKey())) {
+                        revives.remove(k.getKey());
+                        String r = k.getKey();
+                        List<String> args = new ArrayList<>(List.of("agent", "--robot", r, "--can", "socketcand:127.0.0.1:" + canPorts.get(r)));
+                        monitor.pose(r).ifPresent(p -> args.addAll(List.of("--at", p[0] + "," + p[1] + "," + p[2])));
+                        Child again = start("agent " + r + " (again)", dir, concat(args, common, List.of("@" + robotArgs)));
+                        again.send("start " + zero);
+                        agents.put(r, again);
+                        out.printf(Locale.ROOT, "--- t=%6.1f s: starting the agent process of %s again (pid %d)%n", time.elapsed(), r,
+                                again.process.pid());
+                        monitor.revived(r, time.elapsed());
                     }
                 }
                 if (scenario.endsWithFleetTask() && monitor.fleetTaskEnded()) {

@@ -40,12 +40,15 @@ public final class FleetMonitor implements AutoCloseable {
     private static final Pattern ALARM_TAKEN = Pattern.compile("(alarm|serve)_(.+)");
     private static final Pattern GONE = Pattern.compile("gone_(?:idle|investigating|docking)_(.+)");
     private static final Pattern ADOPTED = Pattern.compile("adopt_(.+)_by_(.+)");
+    private static final Pattern RESTARTED_ID = Pattern.compile("patrol_(.+)_\\d+");
+    private final Map<String, Map<String, Object>> lastLoss = new LinkedHashMap<>();
     private static final Pattern TAKEOVER_ID = Pattern.compile("takeover_(.+)_by_.+");
     private static final Pattern BACK = Pattern.compile("back_(.+?)(?:_from_(.+))?");
 
     private static final class RobotState {
         double x = Double.NaN;
         double y = Double.NaN;
+        double theta;
         Double battery;
         boolean charging;
         final Map<String, String[]> instances = new LinkedHashMap<>(); // id -> {net, marking, state}
@@ -91,6 +94,7 @@ public final class FleetMonitor implements AutoCloseable {
         if (s != null) {
             s.x = num(d.get("x"));
             s.y = num(d.get("y"));
+            s.theta = d.get("theta") instanceof Number t ? t.doubleValue() : 0;
         }
     }
 
@@ -166,6 +170,10 @@ public final class FleetMonitor implements AutoCloseable {
             p.put("by", null);
             p.put("resumedAt", null);
             preemptions.add(p);
+        }
+        Matcher restarted = RESTARTED_ID.matcher(id);
+        if ("started".equals(kind) && restarted.matches() && restarted.group(1).equals(robot) && lastLoss.containsKey(robot)) {
+            lastLoss.get(robot).putIfAbsent("ownPatrolRestartedAt", round(t));
         }
         Matcher takeover = TAKEOVER_ID.matcher(id);
         if ("started".equals(kind) && takeover.matches()) {
@@ -262,6 +270,7 @@ public final class FleetMonitor implements AutoCloseable {
         return openLosses.computeIfAbsent(robot, k -> {
             Map<String, Object> l = lostEntry(k);
             lost.add(l);
+            lastLoss.put(k, l);
             return l;
         });
     }
@@ -335,6 +344,17 @@ public final class FleetMonitor implements AutoCloseable {
         openLoss(robot).put("killedAt", round(t));
     }
 
+    /** The demo started {@code robot}'s agent again at simulated time {@code t}. */
+    public synchronized void revived(String robot, double t) {
+        openLoss(robot).put("revivedAt", round(t));
+    }
+
+    /** The latest ground-truth pose of {@code robot}: x, y, heading (radians); empty before the first. */
+    public synchronized Optional<double[]> pose(String robot) {
+        RobotState s = robots.get(robot);
+        return s == null || Double.isNaN(s.x) ? Optional.empty() : Optional.of(new double[] {s.x, s.y, s.theta});
+    }
+
     private static Map<String, Object> lostEntry(String robot) {
         Map<String, Object> l = new LinkedHashMap<>();
         l.put("robot", robot);
@@ -344,6 +364,7 @@ public final class FleetMonitor implements AutoCloseable {
         l.put("takenOverBy", null);
         l.put("takenOverAt", null);
         l.put("takeoverStartedAt", null);
+        l.put("revivedAt", null);
         l.put("backAt", null);
         l.put("routeGivenBackBy", null);
         return l;

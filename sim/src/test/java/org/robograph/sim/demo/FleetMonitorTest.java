@@ -98,6 +98,7 @@ class FleetMonitorTest {
         fleetFired(40, "adopt_r3_by_r2");
         robotStatus(41, "r2", "started", "takeover_r3_by_r2_7", "PATROL");
         fleetFired(70, "back_r3_from_r2");
+        robotStatus(70, "r3", "started", "patrol_r3_8", "PATROL");
         assertThat(list("lost")).singleElement().satisfies(l -> {
             assertThat(l.get("killedAt")).isEqualTo(10.0);
             assertThat(l.get("noticedAt")).isEqualTo(40.0);
@@ -106,6 +107,7 @@ class FleetMonitorTest {
             assertThat(l.get("takeoverStartedAt")).isEqualTo(41.0);
             assertThat(l.get("backAt")).isEqualTo(70.0);
             assertThat(l.get("routeGivenBackBy")).isEqualTo("r2");
+            assertThat(l.get("ownPatrolRestartedAt")).isEqualTo(70.0);
         });
         assertThat(monitor.statusLines()).noneMatch(line -> line.contains("LOST"));
     }

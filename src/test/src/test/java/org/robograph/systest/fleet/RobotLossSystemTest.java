@@ -21,8 +21,9 @@ import org.robograph.sim.demo.SurveillanceScenario;
 import picocli.CommandLine;
 
 /**
- * {@code demo --kill r3@30}: the fleet notices the silent robot within its timeout and gives its route to the
- * nearest remaining robot (r2, patrolling the middle of the office); the rest goes on.
+ * {@code demo --kill r3@30 --revive r3@75}: the fleet notices the silent robot within its timeout and gives its
+ * route to the nearest remaining robot; the rest goes on; once r3's agent runs again, r3 is reinstated: the heir
+ * gives the route back and r3's own patrol starts again.
  */
 @Tag("socket")
 class RobotLossSystemTest {
@@ -35,7 +36,7 @@ class RobotLossSystemTest {
         ByteArrayOutputStream bytes = new ByteArrayOutputStream();
         PrintStream out = new PrintStream(bytes, true, StandardCharsets.UTF_8);
         int code = new CommandLine(new DemoCli(out, new CountDownLatch(1))).execute("--headless", "--duration", "120",
-                "--speed", "5", "--http-port", "0", "--status-every", "5", "--kill", "r3@30", "--summary", summaryFile.toString());
+                "--speed", "5", "--http-port", "0", "--status-every", "5", "--kill", "r3@30", "--revive", "r3@75", "--summary", summaryFile.toString());
         String output = bytes.toString(StandardCharsets.UTF_8);
 
         assertThat(code).as(output).isZero();
@@ -49,5 +50,9 @@ class RobotLossSystemTest {
         assertThat(r3.get("takenOverBy")).as(output).isEqualTo(r3.get("nearestRemaining")).isNotNull();
         Map<String, Object> r2 = ((List<Map<String, Object>>) summary.get("robots")).get(1);
         assertThat((Integer) r2.get("pointsVisited")).as(output).isPositive();
+        assertThat(r3.get("backAt")).as(output).isNotNull();
+        assertThat(((Number) r3.get("backAt")).doubleValue()).as(output).isGreaterThanOrEqualTo(75);
+        assertThat(r3.get("routeGivenBackBy")).as(output).isEqualTo(r3.get("takenOverBy"));
+        assertThat(r3.get("ownPatrolRestartedAt")).as(output).isNotNull();
     }
 }
