@@ -48,6 +48,8 @@ public final class LogIndex implements Closeable {
     private int[] hashOf = new int[1024];
     private double[] timeOf = new double[1024];
     private byte[] kindOf = new byte[1024];
+    private int[] marked = new int[64];
+    private int markedCount;
 
     private LogIndex(List<Path> files) {
         this.files = List.copyOf(files);
@@ -127,6 +129,12 @@ public final class LogIndex implements Closeable {
         hashOf[count] = hash;
         timeOf[count] = time;
         kindOf[count] = (byte) kind.ordinal();
+        if (kind.marked()) {
+            if (markedCount == marked.length) {
+                marked = Arrays.copyOf(marked, markedCount * 2);
+            }
+            marked[markedCount++] = count;
+        }
         count++;
     }
 
@@ -156,6 +164,25 @@ public final class LogIndex implements Closeable {
     /** What event {@code e} is, known without reading it. */
     public EventKind kind(int e) {
         return EventKind.values()[kindOf[e]];
+    }
+
+    /** The events the timeline marks ({@link EventKind#marked()}), in order. */
+    public int[] markedEvents() {
+        return Arrays.copyOf(marked, markedCount);
+    }
+
+    /** The first marked event at or after {@code from}, if any. */
+    public Optional<Integer> nextMarked(int from) {
+        int i = Arrays.binarySearch(marked, 0, markedCount, from);
+        int at = i >= 0 ? i : -i - 1;
+        return at < markedCount ? Optional.of(marked[at]) : Optional.empty();
+    }
+
+    /** The last marked event before {@code before}, if any. */
+    public Optional<Integer> previousMarked(int before) {
+        int i = Arrays.binarySearch(marked, 0, markedCount, before);
+        int at = (i >= 0 ? i : -i - 1) - 1;
+        return at >= 0 ? Optional.of(marked[at]) : Optional.empty();
     }
 
     public double endTime() {

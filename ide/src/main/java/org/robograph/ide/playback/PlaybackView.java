@@ -41,10 +41,12 @@ public final class PlaybackView extends BorderPane {
     private final TextArea details = new TextArea();
     private final Slider slider = new Slider(0, 1, 0);
     private final Label where = new Label();
+    private final TimelineMarks marks;
     private boolean moving;
 
     public PlaybackView(PlaybackViewModel vm) {
         this.vm = vm;
+        this.marks = new TimelineMarks(vm);
         setId("play-logger");
         Button open = new Button("Open logs...");
         open.setOnAction(e -> chooseLogs());
@@ -59,6 +61,10 @@ public final class PlaybackView extends BorderPane {
         });
         Button fwd = button(">", "play-forward", "Step forward one event", vm::stepForward);
         Button last = button(">|", "play-last", "After the last event", () -> vm.seek(vm.eventCount()));
+        Button previousMark = button("<<|", "play-previous-marker", "Back to the previous start, end, refusal or log line",
+                vm::previousMarker);
+        Button nextMark = button("|>>", "play-next-marker", "On to the next start, end, refusal or log line",
+                vm::nextMarker);
         ComboBox<Double> speed = new ComboBox<>();
         speed.setId("play-speed");
         speed.getItems().setAll(0.5, 1.0, 2.0, 5.0, 10.0, 100.0);
@@ -80,7 +86,8 @@ public final class PlaybackView extends BorderPane {
                 vm.statusProperty().set("Jump: '" + t + "' is neither an event number nor a time like 12.5s");
             }
         });
-        ToolBar bar = new ToolBar(open, first, back, play, fwd, last, new Label("x"), speed, new Label("Jump:"), jump);
+        ToolBar bar = new ToolBar(open, first, back, play, fwd, last, previousMark, nextMark, new Label("x"), speed,
+                new Label("Jump:"), jump);
         setTop(bar);
 
         events.setId("play-events");
@@ -120,8 +127,12 @@ public final class PlaybackView extends BorderPane {
         Label status = new Label();
         status.setId("play-status");
         status.textProperty().bind(vm.statusProperty());
-        HBox.setHgrow(slider, Priority.ALWAYS);
-        setBottom(new VBox(2, new HBox(8, slider, where), status));
+        // the markers strip spans the slider's track: the slider's width less its thumb's
+        marks.widthProperty().bind(slider.widthProperty().subtract(14));
+        marks.setTranslateX(7);
+        VBox timeline = new VBox(0, slider, marks);
+        HBox.setHgrow(timeline, Priority.ALWAYS);
+        setBottom(new VBox(2, new HBox(8, timeline, where), status));
 
         vm.sizeProperty().addListener((o, a, n) -> reload());
         vm.positionProperty().addListener((o, a, p) -> follow());
@@ -165,6 +176,7 @@ public final class PlaybackView extends BorderPane {
     private void reload() {
         eventItems.changed();
         slider.setMax(Math.max(1, vm.eventCount()));
+        marks.redraw();
         follow();
     }
 

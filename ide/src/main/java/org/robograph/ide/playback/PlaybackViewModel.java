@@ -126,6 +126,54 @@ public final class PlaybackViewModel {
         return net;
     }
 
+    /**
+     * The timeline's markers over {@code buckets} columns (the slider's width in pixels): starts, ends,
+     * refusals and log lines, one per column at most. Column {@code b} holds positions
+     * {@code [b * size / buckets, (b + 1) * size / buckets)}.
+     */
+    public java.util.List<TimelineMarker> markers(int buckets) {
+        if (index == null || index.size() == 0 || buckets <= 0) {
+            return java.util.List.of();
+        }
+        java.util.List<TimelineMarker> out = new java.util.ArrayList<>();
+        long n = index.size();
+        for (int e : index.markedEvents()) {
+            int b = (int) (e * (long) buckets / n);
+            EventKind k = index.kind(e);
+            TimelineMarker last = out.isEmpty() ? null : out.get(out.size() - 1);
+            if (last != null && last.bucket() == b) {
+                if (TimelineMarker.rank(k) > TimelineMarker.rank(last.kind())) {
+                    out.set(out.size() - 1, new TimelineMarker(b, k, e));
+                }
+            } else {
+                out.add(new TimelineMarker(b, k, e));
+            }
+        }
+        return out;
+    }
+
+    /** Jumps to just after the next marked event (start, end, refusal, log line); false if there is none. */
+    public boolean nextMarker() {
+        if (index == null) {
+            return false;
+        }
+        return index.nextMarked(position.get()).map(e -> {
+            seek(e + 1);
+            return true;
+        }).orElse(false);
+    }
+
+    /** Jumps to just after the marked event before the current one; false if there is none. */
+    public boolean previousMarker() {
+        if (index == null) {
+            return false;
+        }
+        return index.previousMarked(position.get() - 1).map(e -> {
+            seek(e + 1);
+            return true;
+        }).orElse(false);
+    }
+
     public boolean stepForward() {
         if (index == null || position.get() >= index.size()) {
             return false;

@@ -110,4 +110,23 @@ class PlaybackUiTest {
         Files.write(dir.resolve("play-logger-go-point.png"), org.robograph.ide.canvas.PngEncoder.encode(argb, w, h));
         assertThat(java.util.Arrays.stream(argb).distinct().count()).isGreaterThan(20);
     }
+
+    @Test
+    void theSliderShowsEventMarkersAndTheMarkerButtonsJumpBetweenThem(FxRobot robot) {
+        PlaybackViewModel vm = main.playback();
+        robot.clickOn("#play-first");
+        javafx.scene.canvas.Canvas marks = robot.lookup("#play-markers").queryAs(javafx.scene.canvas.Canvas.class);
+        assertThat(marks.getWidth()).isGreaterThan(100);
+        javafx.scene.image.WritableImage[] img = new javafx.scene.image.WritableImage[1];
+        robot.interact(() -> img[0] = marks.snapshot(null, null));
+        javafx.scene.image.PixelReader px = img[0].getPixelReader();
+        TimelineMarker start = vm.markers((int) Math.floor(marks.getWidth())).get(0);
+        assertThat(start.kind()).isEqualTo(EventKind.STARTED);
+        assertThat(px.getColor(start.bucket(), 4)).isEqualTo(TimelineMarks.color(EventKind.STARTED));
+        assertThat(px.getColor(start.bucket() + 3, 4)).isNotEqualTo(TimelineMarks.color(EventKind.STARTED));
+        robot.clickOn("#play-next-marker");
+        assertThat(vm.positionProperty().get()).isEqualTo(vm.index().orElseThrow().markedEvents()[0] + 1);
+        robot.clickOn("#play-next-marker");
+        assertThat(vm.instance("r1/dispatch", "g1").orElseThrow().state()).isEqualTo("ended:ok");
+    }
 }
