@@ -65,9 +65,9 @@ public final class FleetBench implements Callable<Integer> {
                 r.cpuCores(), 100 * r.cpuCores() / r.cores(), r.cores(), r.loadAverage());
         out.printf(Locale.ROOT, "  broker       %8.0f msgs/s in, %8.0f msgs/s out (drops %d, slow consumers %d)%n",
                 r.msgsInPerSecond(), r.msgsOutPerSecond(), r.drops(), r.slowConsumers());
-        out.printf(Locale.ROOT, "  sim clock    %.2fx achieved; step lateness p50 %.2f ms, p99 %.2f ms, max %.2f ms over %d steps; slipped %.2f s%n",
+        out.printf(Locale.ROOT, "  sim clock    %.2fx achieved; step lateness p50 %.2f ms, p99 %.2f ms, max %.2f ms over %d steps; slipped %.2f s (%.2f s waiting for the bus)%n",
                 r.achievedSpeed(), r.lagP50Micros() / 1000.0, r.lagP99Micros() / 1000.0, r.lagMaxMicros() / 1000.0, r.steps(),
-                r.slippedSeconds());
+                r.slippedSeconds(), r.busWaitSeconds());
         out.printf(Locale.ROOT, "  patrols      %d of %d robots reached patrol points; %d points reached while measuring%n",
                 r.robotsPatrolling(), r.robots(), r.pointsReached());
         out.println("  CPU s by thread:");

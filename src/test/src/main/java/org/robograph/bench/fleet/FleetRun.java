@@ -63,6 +63,7 @@ public final class FleetRun {
     public record Result(int robots, double speed, double startupSeconds, double locatedSeconds, double wallSeconds,
                          double simulatedSeconds, double cpuSeconds, int cores, int threads, long msgsIn, long msgsOut,
                          long lagMaxMicros, long lagP99Micros, long lagP50Micros, long steps, double slippedSeconds,
+                         double busWaitSeconds,
                          int robotsPatrolling, long pointsReached, long drops, long slowConsumers,
                          double loadAverage, Map<String, Double> cpuByThread) {
 
@@ -111,6 +112,7 @@ public final class FleetRun {
             m.put("lagP99Ms", lagP99Micros / 1000.0);
             m.put("lagP50Ms", lagP50Micros / 1000.0);
             m.put("slippedSeconds", round(slippedSeconds));
+            m.put("busWaitSeconds", round(busWaitSeconds));
             m.put("realTimeHeld", realTimeHeld());
             m.put("robotsPatrolling", robotsPatrolling);
             m.put("pointsReached", pointsReached);
@@ -193,6 +195,7 @@ public final class FleetRun {
             Map<String, Object> m0 = broker.metrics().snapshot();
             double sim0 = sim.time();
             double slipped0 = sim.clock().slipped().toNanos() / 1e9;
+            double busWait0 = sim.busWait().toNanos() / 1e9;
             long reached0 = counter.reached();
             long steps0 = steps.get();
             lateness.getIntervalHistogram();
@@ -213,7 +216,7 @@ public final class FleetRun {
             return new Result(o.robots(), o.speed(), startup, located, (w1 - w0) / 1e9, sim1 - sim0, (cpu1 - cpu0) / 1e9,
                     os.getAvailableProcessors(), threadCount, delta(m0, m1, "msgsIn"), delta(m0, m1, "msgsOut"),
                     lag.getMaxValue(), lag.getValueAtPercentile(99), lag.getValueAtPercentile(50), steps.get() - steps0,
-                    sim.clock().slipped().toNanos() / 1e9 - slipped0, counter.robotsReached(), counter.reached() - reached0,
+                    sim.clock().slipped().toNanos() / 1e9 - slipped0, sim.busWait().toNanos() / 1e9 - busWait0, counter.robotsReached(), counter.reached() - reached0,
                     delta(m0, m1, "drops"), delta(m0, m1, "slowConsumers"), os.getSystemLoadAverage(), byThread);
         } finally {
             starter.shutdownNow();
