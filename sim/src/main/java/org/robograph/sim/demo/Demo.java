@@ -166,10 +166,10 @@ public final class Demo {
                         String r = k.getKey();
                         Pose at = sim.call(s -> s.robot(r).body().pose()).get(10, TimeUnit.SECONDS);
                         out.printf(Locale.ROOT, "--- t=%6.1f s: starting the agent of %s again%n", sim.time(), r);
+                        monitor.revived(r, sim.time());
                         Agent agent = startAgent(sim, scenario, r, at, host, port, robotToken, nets);
                         open.add(0, agent);
                         agents.put(r, agent);
-                        monitor.revived(r, sim.time());
                     }
                 }
                 if (scenario.endsWithFleetTask() && monitor.fleetTaskEnded()) {
@@ -325,8 +325,10 @@ public final class Demo {
             out.println("  lost: " + l.get("robot") + " killed t=" + l.get("killedAt") + ", noticed t=" + l.get("noticedAt")
                     + ", route taken over by " + l.get("takenOverBy") + " (nearest remaining: " + l.get("nearestRemaining")
                     + ") at t=" + l.get("takenOverAt") + ", its patrol started t=" + l.get("takeoverStartedAt")
-                    + (l.get("backAt") != null ? ", back t=" + l.get("backAt") + (l.get("routeGivenBackBy") != null
-                    ? ", route given back by " + l.get("routeGivenBackBy") : "") : ""));
+                    + (l.get("revivedAt") != null ? ", agent started again t=" + l.get("revivedAt") : "")
+                    + (l.get("backAt") != null ? ", heard again t=" + l.get("backAt") + (l.get("routeGivenBackBy") != null
+                    ? ", route given back by " + l.get("routeGivenBackBy") : "") + ", patrolling its own route again t="
+                    + l.get("reinstatedAt") : ""));
         }
         for (Object e : (List<?>) s.get("errors")) {
             out.println("  error: " + e);

@@ -225,12 +225,12 @@ final class DemoProcesses {
                         String r = k.getKey();
                         List<String> args = new ArrayList<>(List.of("agent", "--robot", r, "--can", "socketcand:127.0.0.1:" + canPorts.get(r)));
                         monitor.pose(r).ifPresent(p -> args.addAll(List.of("--at", p[0] + "," + p[1] + "," + p[2])));
+                        monitor.revived(r, time.elapsed());
                         Child again = start("agent " + r + " (again)", dir, concat(args, common, List.of("@" + robotArgs)));
                         again.send("start " + zero);
                         agents.put(r, again);
                         out.printf(Locale.ROOT, "--- t=%6.1f s: starting the agent process of %s again (pid %d)%n", time.elapsed(), r,
                                 again.process.pid());
-                        monitor.revived(r, time.elapsed());
                     }
                 }
                 if (scenario.endsWithFleetTask() && monitor.fleetTaskEnded()) {

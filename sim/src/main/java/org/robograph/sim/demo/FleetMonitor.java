@@ -38,7 +38,8 @@ public final class FleetMonitor implements AutoCloseable {
     private final Map<String, Map<String, Object>> openLosses = new LinkedHashMap<>();
     private final java.util.Set<String> gone = new java.util.HashSet<>();
     private static final Pattern ALARM_TAKEN = Pattern.compile("(alarm|serve)_(.+)");
-    private static final Pattern GONE = Pattern.compile("gone_(?:idle|investigating|docking)_(.+)");
+    private static final Pattern GONE = Pattern.compile("gone_(?:idle|investigating|docking|returning)_(.+)");
+    private static final Pattern ACCEPTED = Pattern.compile("accepted_(.+)");
     private static final Pattern ADOPTED = Pattern.compile("adopt_(.+)_by_(.+)");
     private static final Pattern RESTARTED_ID = Pattern.compile("patrol_(.+)_\\d+");
     private final Map<String, Map<String, Object>> lastLoss = new LinkedHashMap<>();
@@ -221,6 +222,7 @@ public final class FleetMonitor implements AutoCloseable {
         Matcher goneM = GONE.matcher(transition);
         Matcher adopted = ADOPTED.matcher(transition);
         Matcher back = BACK.matcher(transition);
+        Matcher accepted = ACCEPTED.matcher(transition);
         if (taken.matches()) {
             boolean fromQueue = taken.group(1).equals("serve");
             firstAlarm(a -> a.get("assigned") == null && !Boolean.TRUE.equals(a.get("dropped"))
@@ -238,6 +240,11 @@ public final class FleetMonitor implements AutoCloseable {
         } else if (goneM.matches()) {
             String r = goneM.group(1);
             gone.add(r);
+            // its dispatcher is presumed gone with it: what it was running is not shown any more
+            RobotState state = robots.get(r);
+            if (state != null) {
+                state.instances.clear();
+            }
             Map<String, Object> l = openLoss(r);
             l.put("noticedAt", round(t));
             l.put("nearestRemaining", nearestTo(r));
@@ -253,6 +260,11 @@ public final class FleetMonitor implements AutoCloseable {
             Map<String, Object> l = openLoss(adopted.group(1));
             l.put("takenOverBy", adopted.group(2));
             l.put("takenOverAt", round(t));
+        } else if (accepted.matches()) {
+            Map<String, Object> l = lastLoss.get(accepted.group(1));
+            if (l != null) {
+                l.put("reinstatedAt", round(t));
+            }
         } else if (back.matches()) {
             gone.remove(back.group(1));
             Map<String, Object> l = openLoss(back.group(1));
@@ -367,6 +379,7 @@ public final class FleetMonitor implements AutoCloseable {
         l.put("revivedAt", null);
         l.put("backAt", null);
         l.put("routeGivenBackBy", null);
+        l.put("reinstatedAt", null);
         return l;
     }
 

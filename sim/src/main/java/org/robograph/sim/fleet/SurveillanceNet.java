@@ -35,7 +35,10 @@ import org.robograph.nets.xml.NetReader;
  * a PATROL over {@code params.takeover.L.H} (H's route followed by L's, when given) or else L's route, and the
  * route is marked {@code carried_L}. A robot lost while carrying a route gives it up ({@code release_L_by_H}:
  * an orphan again). A lost robot that is heard again is reinstated ({@code back_L}, {@code back_L_from_H}):
- * up and idle, its own patrol restarted, and the robot that carried its route gets its own route back.
+ * its own patrol restarted (its old one cancelled, in case it never stopped) and the robot that carried its
+ * route gets its own route back; the robot is {@code returning_L} until its dispatcher answers
+ * {@code Petri_Net_Accepted} (a fresh agent's dispatcher may not be connected at its first heartbeat: the
+ * patrol is sent again every {@link #RERUN_SECONDS} s), then up and idle again.
  */
 public final class SurveillanceNet {
     public static final String NAME = "SURVEILLANCE";
@@ -45,6 +48,8 @@ public final class SurveillanceNet {
     public static final int QUEUE = 8;
     /** The pose type the library copy uses. */
     public static final String ROBOT_POSE = "robot_pose";
+    /** Seconds between sends of a returning robot's patrol until its dispatcher accepts one. */
+    public static final int RERUN_SECONDS = 5;
     /** The distance of a robot without a pose, when choosing who adopts a route. */
     private static final String FAR = "1000000";
 
@@ -208,6 +213,7 @@ public final class SurveillanceNet {
                 place("lost_" + r, r + " lost", x, 580);
                 place("orphan_" + r, "route of " + r + " unpatrolled", x - 60, 700);
                 place("carried_" + r, "route of " + r + " carried by another", x + 60, 700);
+                place("returning_" + r, r + " heard again, patrol not yet accepted", x + 60, 580);
             }
         }
 
@@ -438,20 +444,53 @@ public final class SurveillanceNet {
             on("battery", r + "/*");
             reinstate(r);
             close();
+
+            open("accepted_" + r, r + " took its patrol", x + 90, 620, null);
+            on("Petri_Net_Accepted", r + "/dispatch");
+            set("state_" + r, "'idle'");
+            set("alive_" + r, "true");
+            b.append("      <stop-timer name=\"rerun_").append(r).append("\"/>\n");
+            log("'SURVEILLANCE: " + r + " is back: idle, patrolling its own route'");
+            close();
+
+            open("rerun_" + r, r + " patrol again", x + 120, 620, null);
+            b.append("      <on timer=\"rerun_").append(r).append("\"/>\n");
+            log("'SURVEILLANCE: " + r + " has not accepted its patrol yet; sending it again'");
+            runPatrol("'" + r + "/dispatch'", "vars.patrol_" + r, "params.routes." + r);
+            startRerun(r);
+            close();
+
+            open("alive_returning_" + r, r + " alive (returning)", x + 120, 560, null);
+            on("battery", r + "/*");
+            startHeartbeat(r);
+            close();
+
+            open("gone_returning_" + r, r + " gone (returning)", x + 60, 660, null);
+            b.append("      <on timer=\"hb_").append(r).append("\"/>\n");
+            set("state_" + r, "'lost'");
+            b.append("      <stop-timer name=\"rerun_").append(r).append("\"/>\n");
+            log("'SURVEILLANCE: " + r + " silent again before it took its patrol: lost'");
+            close();
+        }
+
+        private void startRerun(String r) {
+            b.append("      <start-timer name=\"rerun_").append(r).append("\" seconds=\"").append(RERUN_SECONDS).append("\"/>\n");
         }
 
         private void startHeartbeat(String r) {
             b.append("      <start-timer name=\"hb_").append(r).append("\" seconds=\"params.lost_after\"/>\n");
         }
 
+        /** Heard again: its own patrol (re)sent until its dispatcher accepts it, which makes it idle. */
         private void reinstate(String r) {
             set("n", "vars.n + 1");
-            set("state_" + r, "'idle'");
-            set("alive_" + r, "true");
+            set("state_" + r, "'returning'");
             startHeartbeat(r);
-            log("'SURVEILLANCE: " + r + " is heard again: idle, its own patrol restarted'");
+            log("'SURVEILLANCE: " + r + " is heard again: its own patrol restarted'");
+            cancelPatrol(r, "restarted after the robot was lost");
             set("patrol_" + r, "'patrol_" + r + "_' + vars.n");
             runPatrol("'" + r + "/dispatch'", "vars.patrol_" + r, "params.routes." + r);
+            startRerun(r);
         }
 
         /** Robot h is up, carries no other route, and no other such robot is nearer to lost robot r's last pose. */
@@ -533,13 +572,20 @@ public final class SurveillanceNet {
                     String back = "back_" + r + "_from_" + heir;
                     arc("lost_" + r, back);
                     arc("carried_" + r, back);
-                    arc(back, "up_" + r);
-                    arc(back, "idle_" + r);
+                    arc(back, "returning_" + r);
                 }
                 arc("lost_" + r, "back_" + r);
                 arc("orphan_" + r, "back_" + r);
-                arc("back_" + r, "up_" + r);
-                arc("back_" + r, "idle_" + r);
+                arc("back_" + r, "returning_" + r);
+                arc("returning_" + r, "accepted_" + r);
+                arc("accepted_" + r, "up_" + r);
+                arc("accepted_" + r, "idle_" + r);
+                arc("returning_" + r, "rerun_" + r);
+                arc("rerun_" + r, "returning_" + r);
+                readArc("returning_" + r, "alive_returning_" + r);
+                arc("returning_" + r, "gone_returning_" + r);
+                arc("gone_returning_" + r, "lost_" + r);
+                arc("gone_returning_" + r, "orphan_" + r);
             }
         }
     }

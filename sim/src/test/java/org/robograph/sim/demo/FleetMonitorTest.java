@@ -99,6 +99,7 @@ class FleetMonitorTest {
         robotStatus(41, "r2", "started", "takeover_r3_by_r2_7", "PATROL");
         fleetFired(70, "back_r3_from_r2");
         robotStatus(70, "r3", "started", "patrol_r3_8", "PATROL");
+        fleetFired(70.5, "accepted_r3");
         assertThat(list("lost")).singleElement().satisfies(l -> {
             assertThat(l.get("killedAt")).isEqualTo(10.0);
             assertThat(l.get("noticedAt")).isEqualTo(40.0);
@@ -108,8 +109,18 @@ class FleetMonitorTest {
             assertThat(l.get("backAt")).isEqualTo(70.0);
             assertThat(l.get("routeGivenBackBy")).isEqualTo("r2");
             assertThat(l.get("ownPatrolRestartedAt")).isEqualTo(70.0);
+            assertThat(l.get("reinstatedAt")).isEqualTo(70.5);
         });
         assertThat(monitor.statusLines()).noneMatch(line -> line.contains("LOST"));
+    }
+
+    @Test
+    void whatALostRobotWasRunningIsNotShownAfterItComesBack() {
+        robotStatus(5, "r3", "started", "patrol_r3", "PATROL");
+        fleetFired(40, "gone_idle_r3");
+        fleetFired(50, "back_r3");
+        assertThat(monitor.statusLines()).anyMatch(line -> line.startsWith("r3") && line.contains("idle"))
+                .noneMatch(line -> line.startsWith("r3") && line.contains("PATROL"));
     }
 
     @Test

@@ -25,7 +25,10 @@ class SurveillanceNetTest {
     private double lostAfter = 1000;
 
     private static Map<String, Object> point(double x, double y) {
-        return Map.of("x", x, "y", y);
+        Map<String, Object> p = new LinkedHashMap<>();
+        p.put("x", x);
+        p.put("y", y);
+        return p;
     }
 
     private void event(double at, String type, String from, Map<String, Object> data) {
@@ -285,14 +288,43 @@ class SurveillanceNetTest {
         heartbeats("r2", 1, 60);
         heartbeats("r3", 1, 3);
         heartbeats("r3", 20, 60);
+        event(21, "Petri_Net_Accepted", "r3/dispatch", Map.of("id", "patrol_r3_2", "queued", 0));
         alarm(30, 16);
         List<String> patrols = patrols();
         assertThat(patrols).hasSize(6);
         assertThat(patrols.get(4)).startsWith("r3/dispatch patrol_r3_").endsWith("[{x=3.0, y=3.0}]");
         assertThat(patrols.get(5)).startsWith("r2/dispatch patrol_r2_").endsWith("[{x=2.0, y=2.0}]");
-        assertThat(requests()).contains("r2/dispatch cancel " + patrols.get(3).split(" ")[1]);
-        assertThat(fired()).contains("back_r3_from_r2");
+        assertThat(requests()).contains("r2/dispatch cancel " + patrols.get(3).split(" ")[1], "r3/dispatch cancel patrol_r3");
+        assertThat(fired()).containsSubsequence("back_r3_from_r2", "accepted_r3");
         assertThat(investigations()).containsExactly("r3/dispatch 16.0");
+    }
+
+    @Test
+    void aReturningRobotsPatrolIsSentAgainUntilItsDispatcherAcceptsItAndItGetsNoAlarmBefore() throws Exception {
+        lostAfter = 5;
+        poses(1, 2, 12, 16);
+        heartbeats("r1", 1, 60);
+        heartbeats("r2", 1, 60);
+        heartbeats("r3", 1, 3);
+        heartbeats("r3", 20, 60);
+        alarm(30, 16);
+        event(33, "Petri_Net_Accepted", "r3/dispatch", Map.of("id", "patrol_r3_2", "queued", 0));
+        List<String> patrols = patrols();
+        // sent at 20, again at 25 and 30; none after it was accepted at 33
+        assertThat(patrols).filteredOn(p -> p.startsWith("r3/dispatch patrol_r3_2 ")).hasSize(3);
+        assertThat(investigations()).containsExactly("r2/dispatch 16.0");
+    }
+
+    @Test
+    void aReturningRobotSilentAgainIsLostAgain() throws Exception {
+        lostAfter = 5;
+        poses(1, 2, 12, 16);
+        heartbeats("r1", 1, 60);
+        heartbeats("r2", 1, 60);
+        heartbeats("r3", 1, 3);
+        heartbeats("r3", 20, 21);
+        assertThat(fired()).containsSubsequence("gone_idle_r3", "adopt_r3_by_r2", "back_r3_from_r2", "gone_returning_r3",
+                "adopt_r3_by_r2");
     }
 
     @Test
@@ -309,6 +341,6 @@ class SurveillanceNetTest {
 
     @Test
     void theLibraryCopyIsTheNetGeneratedForThreeRobots() {
-        assertThat(SurveillanceNet.forRobots(ROBOTS).places()).hasSize(1 + 2 + 3 * 8);
+        assertThat(SurveillanceNet.forRobots(ROBOTS).places()).hasSize(1 + 2 + 3 * 9);
     }
 }

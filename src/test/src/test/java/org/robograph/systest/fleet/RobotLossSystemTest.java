@@ -54,5 +54,6 @@ class RobotLossSystemTest {
         assertThat(((Number) r3.get("backAt")).doubleValue()).as(output).isGreaterThanOrEqualTo(75);
         assertThat(r3.get("routeGivenBackBy")).as(output).isEqualTo(r3.get("takenOverBy"));
         assertThat(r3.get("ownPatrolRestartedAt")).as(output).isNotNull();
+        assertThat(r3.get("reinstatedAt")).as(output).isNotNull();
     }
 }
