@@ -43,6 +43,7 @@ public final class MainView extends BorderPane {
             vm.modeProperty().addListener((o, a, now) -> b.setSelected(now == m));
             switcher.getChildren().add(b);
         }
+        switcher.getChildren().add(new RunBar(vm));
         setTop(switcher);
         setCenter(views.get(vm.modeProperty().get()));
         vm.modeProperty().addListener((o, a, m) -> setCenter(views.get(m)));

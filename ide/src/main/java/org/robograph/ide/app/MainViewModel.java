@@ -17,6 +17,7 @@ public final class MainViewModel {
     private final StringProperty title = new SimpleStringProperty();
     private final PlaybackViewModel playback = new PlaybackViewModel();
     private final MonitorViewModel monitor;
+    private final RunCommands run;
 
     public MainViewModel(EditorViewModel editor, StartOptions options) {
         this(editor, options, javafx.application.Platform::runLater, BrokerSettingsStore.inUserHome());
@@ -33,6 +34,7 @@ public final class MainViewModel {
         this.editor = editor;
         this.monitor = new MonitorViewModel(ui, settings);
         options.monitor().ifPresent(monitor.addressProperty()::set);
+        this.run = new RunCommands(editor, monitor, mode, editor.library());
         this.options = options;
         mode.set(options.initialMode());
         if (!options.logs().isEmpty()) {
@@ -52,6 +54,11 @@ public final class MainViewModel {
 
     public MonitorViewModel monitor() {
         return monitor;
+    }
+
+    /** Run on a dispatcher, Offline run, and the live catalog for the palette. */
+    public RunCommands run() {
+        return run;
     }
 
     public StartOptions options() {

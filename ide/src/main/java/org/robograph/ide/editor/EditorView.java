@@ -44,6 +44,12 @@ public final class EditorView extends BorderPane {
                 new Tab("Net", new NetPropertiesView(vm.netProperties())),
                 new Tab("Analysis", new AnalysisView(vm.analysis())));
         side.setId("side-tabs");
+        // an offline run (or a chosen witness) plays on the canvas: its player is in the Analysis tab
+        vm.analysis().player().playingProperty().addListener((o, was, now) -> {
+            if (now) {
+                side.getSelectionModel().select(2);
+            }
+        });
         side.getTabs().forEach(t -> t.setClosable(false));
         side.setPrefWidth(340);
         vm.canvas().selection().addListener((javafx.collections.SetChangeListener<

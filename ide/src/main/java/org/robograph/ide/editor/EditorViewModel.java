@@ -75,6 +75,7 @@ public final class EditorViewModel {
     public EditorViewModel(MessageCatalog catalog, NetLibrary library, EditorPrompts prompts, RecentFiles recentFiles,
                            Executor background, Executor ui) {
         this.catalog = catalog;
+        catalog.onChange(() -> ui.execute(this::refreshAfterCatalog));
         this.library = library;
         this.prompts = prompts;
         this.recentFiles = recentFiles;
@@ -114,6 +115,12 @@ public final class EditorViewModel {
         properties.reload();
         netProperties.reload();
         analysis.documentChanged();
+    }
+
+    /** The catalog grew (the broker's live one arrived): problems and forms see its types. */
+    private void refreshAfterCatalog() {
+        canvas.setProblemElements(problems.refresh(stack.get().document(), catalog));
+        properties.reload();
     }
 
     // ---------------- files ----------------

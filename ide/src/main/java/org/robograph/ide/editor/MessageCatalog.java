@@ -19,13 +19,60 @@ import org.robograph.nets.model.ValueType;
 /**
  * The message types the palette offers, read from the broker's catalog format
  * {@code {"types":[{"type":..., "schema":{"fields":{"x":"number"}, "required":[...]}, "doc":...}]}}
- * (a file, or later the live JIPC {@code catalog} answer).
+ * (a file or the built-in one), and updated by {@link #mergeLive} when the live JIPC {@code catalog}
+ * answer arrives: the broker's types replace those of the same name, the others stay.
  */
 public final class MessageCatalog {
-    private final Map<String, MessageType> types;
+    private volatile Map<String, MessageType> types;
+    private volatile String source = "built-in or file catalog";
+    private final List<Runnable> listeners = new java.util.concurrent.CopyOnWriteArrayList<>();
 
     private MessageCatalog(Map<String, MessageType> types) {
         this.types = types;
+    }
+
+    /**
+     * Takes the broker's types ({@code live}) over the ones known so far, names where they came from and
+     * tells the listeners (the editor re-checks the net, the forms list the types again).
+     */
+    public void mergeLive(MessageCatalog live, String from) {
+        Map<String, MessageType> merged = new TreeMap<>(types);
+        merged.putAll(live.types);
+        types = merged;
+        source = from + " (" + live.types.size() + " types live, " + merged.size() + " in all)";
+        listeners.forEach(Runnable::run);
+    }
+
+    /** Where the types came from, for the status line. */
+    public String source() {
+        return source;
+    }
+
+    /** Called after {@link #mergeLive}. */
+    public void onChange(Runnable listener) {
+        listeners.add(listener);
+    }
+
+    /** The catalog in a JIPC {@code catalog} answer: each entry's type, schema (if declared) and doc. */
+    public static MessageCatalog fromBroker(List<org.robograph.jipc.protocol.ServerFrame.CatalogEntry> entries) {
+        ObjectMapper m = new ObjectMapper();
+        com.fasterxml.jackson.databind.node.ObjectNode root = m.createObjectNode();
+        com.fasterxml.jackson.databind.node.ArrayNode list = root.putArray("types");
+        for (var e : entries) {
+            com.fasterxml.jackson.databind.node.ObjectNode t = list.addObject();
+            t.put("type", e.type());
+            if (e.doc() != null && !e.doc().isEmpty()) {
+                t.put("doc", e.doc());
+            }
+            e.schema().ifPresent(raw -> {
+                try {
+                    t.set("schema", m.readTree(raw.bytes()));
+                } catch (IOException ex) {
+                    throw new IllegalArgumentException("type '" + e.type() + "': schema is not JSON", ex);
+                }
+            });
+        }
+        return parse(root.toString());
     }
 
     public static MessageCatalog empty() {

@@ -20,6 +20,7 @@ import javafx.collections.ObservableMap;
 import org.robograph.jipc.client.JipcClient;
 import org.robograph.jipc.client.Message;
 import org.robograph.jipc.client.Reply;
+import org.robograph.jipc.protocol.ServerFrame;
 import org.robograph.nets.model.PetriNet;
 import org.robograph.nets.xml.NetReader;
 
@@ -51,8 +52,10 @@ public final class MonitorViewModel implements AutoCloseable {
     private final Map<String, Long> lastSeq = new HashMap<>();
     private final SeenMessages seen = new SeenMessages();
     private final StringProperty actionResult = new SimpleStringProperty("");
+    private final List<java.util.function.Consumer<List<ServerFrame.CatalogEntry>>> catalogListeners = new ArrayList<>();
     private JipcClient client;
     private OperatorActions actions;
+    private String connectedTo = "no broker";
 
     private final BrokerSettingsStore settingsStore;
     private final StringProperty address = new SimpleStringProperty();
@@ -72,6 +75,16 @@ public final class MonitorViewModel implements AutoCloseable {
         address.set(s.address());
         clientName.set(s.name());
         token.set(s.token());
+    }
+
+    /** Called on the UI executor with the broker's catalog after each connect (the editor's palette). */
+    public void onCatalog(java.util.function.Consumer<List<ServerFrame.CatalogEntry>> listener) {
+        catalogListeners.add(listener);
+    }
+
+    /** {@code name@host:port} of the last connect, for messages. */
+    public String connectedTo() {
+        return connectedTo;
     }
 
     /** The connect bar's fields, filled from the remembered settings. */
@@ -116,6 +129,7 @@ public final class MonitorViewModel implements AutoCloseable {
         token.ifPresent(b::token);
         client = b.build();
         actions = new OperatorActions(client, ui);
+        connectedTo = name + "@" + host + ":" + port;
         ui.execute(() -> status.set("Connecting to " + host + ":" + port + " as " + name + "..."));
         return client.connect().whenComplete((ok, err) -> {
             if (err != null) {
@@ -130,6 +144,7 @@ public final class MonitorViewModel implements AutoCloseable {
                     m.data())));
             ui.execute(() -> status.set("Connected to " + host + ":" + port + " as " + name + "."));
             client.catalog().thenAccept(entries -> ui.execute(() -> {
+                catalogListeners.forEach(l -> l.accept(entries));
                 for (var e : entries) {
                     if (e.type().equals(STATUS) || e.type().equals(SNAPSHOT)) {
                         e.publishers().forEach(this::attach);

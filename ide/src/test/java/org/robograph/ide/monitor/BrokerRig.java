@@ -24,13 +24,13 @@ import picocli.CommandLine;
  * {@code ide/ops}, {@value #VIEWER} for {@code ide/view}, who may not send requests), {@code r1/dispatch}
  * ({@code ./robograph dispatch}) and a module {@code r1/nav}, all over sockets, in the test's JVM.
  */
-final class BrokerRig {
-    static final String ROBOT = "robot-secret";
-    static final String OPERATOR = "operator-secret";
-    static final String VIEWER = "viewer-secret";
+public final class BrokerRig {
+    public static final String ROBOT = "robot-secret";
+    public static final String OPERATOR = "operator-secret";
+    public static final String VIEWER = "viewer-secret";
 
-    final BrokerServer broker;
-    final JipcClient module;
+    public final BrokerServer broker;
+    public final JipcClient module;
     private final DispatchCommand command = new DispatchCommand();
     private final CompletableFuture<Integer> exit;
     private final List<AutoCloseable> others = new ArrayList<>();
@@ -53,11 +53,11 @@ final class BrokerRig {
         awaitDispatcherServing();
     }
 
-    static BrokerRig open(Path log) throws Exception {
+    public static BrokerRig open(Path log) throws Exception {
         return new BrokerRig(BrokerServer.start(BrokerConfig.builder().port(0).bind("127.0.0.1").build()), log, false);
     }
 
-    static BrokerRig secured(Path log) throws Exception {
+    public static BrokerRig secured(Path log) throws Exception {
         String yaml = """
                 users:
                   - {user: robot, name: "r1/*", token: "%s", roles: [robot]}
@@ -79,12 +79,12 @@ final class BrokerRig {
         return new BrokerRig(BrokerServer.start(BrokerConfig.builder().port(0).bind("127.0.0.1").acl(acl).build()), log, true);
     }
 
-    int port() {
+    public int port() {
         return broker.port();
     }
 
     /** A monitor connected as {@code name}, closed with the rig. */
-    MonitorViewModel monitor(java.util.concurrent.Executor ui, String name, Optional<String> token) throws Exception {
+    public MonitorViewModel monitor(java.util.concurrent.Executor ui, String name, Optional<String> token) throws Exception {
         MonitorViewModel vm = new MonitorViewModel(ui);
         others.add(vm);
         vm.connect("127.0.0.1", port(), name, token).get(10, TimeUnit.SECONDS);
@@ -107,7 +107,7 @@ final class BrokerRig {
         }
     }
 
-    void close() throws Exception {
+    public void close() throws Exception {
         for (AutoCloseable c : others) {
             c.close();
         }
