@@ -65,12 +65,6 @@ public final class Simulation implements AutoCloseable {
     private final ConcurrentLinkedQueue<Runnable> tasks = new ConcurrentLinkedQueue<>();
     private final PersonDetector people = new PersonDetector(2 * Math.PI, 6.0);
     private final List<JipcClient> clients = new ArrayList<>();
-    /** The robot/sim clients only publish (and one reads its probe back): one handler thread for all of them. */
-    private final java.util.concurrent.ExecutorService clientThread = java.util.concurrent.Executors.newSingleThreadExecutor(r -> {
-        Thread t = new Thread(r, "sim-clients");
-        t.setDaemon(true);
-        return t;
-    });
     private final Map<String, RateGate<Pose>> truthGates = new LinkedHashMap<>();
     private final Map<String, RateGate<List<Map<String, Object>>>> peopleGates = new LinkedHashMap<>();
     private volatile LongConsumer stepLateness = late -> { };
@@ -122,8 +116,7 @@ public final class Simulation implements AutoCloseable {
     /** Connects {@code robot/sim} to the broker for every robot, defining its types. */
     public void connect(String host, int port, Optional<String> token) throws Exception {
         for (Map.Entry<String, SimulatedRobot> e : robots.entrySet()) {
-            JipcClient c = JipcClient.builder().address(host, port).name(e.getKey() + "/sim").token(token.orElse(null))
-                    .handlerExecutor(clientThread).build();
+            JipcClient c = JipcClient.builder().address(host, port).name(e.getKey() + "/sim").token(token.orElse(null)).build();
             c.connect().get(15, TimeUnit.SECONDS);
             c.define("ground_truth", Map.of("fields", Map.of("x", "number", "y", "number", "theta", "number"),
                     "required", List.of("x", "y", "theta")), true, "Simulator: the robot's true pose on the map (m, rad), 10 Hz while it moves, 1 Hz while it stands.");
@@ -315,7 +308,6 @@ public final class Simulation implements AutoCloseable {
             }
         }
         clients.forEach(JipcClient::close);
-        clientThread.shutdown();
         robots.values().forEach(r -> {
             r.hardware().close();
             r.network().close();
