@@ -52,8 +52,12 @@ public final class Simulation implements AutoCloseable {
     public static final double TRUTH_KEEP_ALIVE = 1.0;
     /** Simulated seconds between two {@code sim_clock} probes. */
     public static final double PROBE_PERIOD = 0.05;
-    /** How far (simulated seconds) the simulation may run ahead of the latest probe it has read back. */
-    public static final double MAX_AHEAD_OF_BUS = 0.25;
+    /**
+     * How far (simulated seconds) the simulation may run ahead of the latest probe it has read back: a
+     * pose has three broker hops behind it and a command one more, so at a tenth of a second per hop the
+     * robots track their paths through a 0.7 m door as at real time; at a quarter they hit the jambs at 20x.
+     */
+    public static final double MAX_AHEAD_OF_BUS = 0.1;
     public static final String CLOCK_PROBE = "sim_clock";
     /** Seconds between two {@code people} that have not changed. */
     public static final double PEOPLE_KEEP_ALIVE = 0.5;
@@ -65,6 +69,12 @@ public final class Simulation implements AutoCloseable {
     private final ConcurrentLinkedQueue<Runnable> tasks = new ConcurrentLinkedQueue<>();
     private final PersonDetector people = new PersonDetector(2 * Math.PI, 6.0);
     private final List<JipcClient> clients = new ArrayList<>();
+    /** The robot/sim clients only publish (and one reads its probe back): one handler thread for all of them. */
+    private final java.util.concurrent.ExecutorService clientThread = java.util.concurrent.Executors.newSingleThreadExecutor(r -> {
+        Thread t = new Thread(r, "sim-clients");
+        t.setDaemon(true);
+        return t;
+    });
     private final Map<String, RateGate<Pose>> truthGates = new LinkedHashMap<>();
     private final Map<String, RateGate<List<Map<String, Object>>>> peopleGates = new LinkedHashMap<>();
     private volatile LongConsumer stepLateness = late -> { };
@@ -116,7 +126,8 @@ public final class Simulation implements AutoCloseable {
     /** Connects {@code robot/sim} to the broker for every robot, defining its types. */
     public void connect(String host, int port, Optional<String> token) throws Exception {
         for (Map.Entry<String, SimulatedRobot> e : robots.entrySet()) {
-            JipcClient c = JipcClient.builder().address(host, port).name(e.getKey() + "/sim").token(token.orElse(null)).build();
+            JipcClient c = JipcClient.builder().address(host, port).name(e.getKey() + "/sim").token(token.orElse(null))
+                    .handlerExecutor(clientThread).build();
             c.connect().get(15, TimeUnit.SECONDS);
             c.define("ground_truth", Map.of("fields", Map.of("x", "number", "y", "number", "theta", "number"),
                     "required", List.of("x", "y", "theta")), true, "Simulator: the robot's true pose on the map (m, rad), 10 Hz while it moves, 1 Hz while it stands.");
@@ -308,6 +319,7 @@ public final class Simulation implements AutoCloseable {
             }
         }
         clients.forEach(JipcClient::close);
+        clientThread.shutdown();
         robots.values().forEach(r -> {
             r.hardware().close();
             r.network().close();
