@@ -24,7 +24,7 @@ import picocli.CommandLine;
  * separate OS processes; r3's agent process is killed with SIGKILL 10 simulated seconds in. The fleet notices
  * the silence within {@code --lost-after}, the nearest remaining robot takes over r3's route and starts
  * patrolling it, and nothing else stops: every other process is alive at the end, the intrusion is still
- * handled, and no process is left behind. Real time (the processes share a wall-clock based time).
+ * handled, and no process is left behind. At 2x (the processes share a wall-clock based time).
  */
 @Tag("socket")
 class DemoProcessesSystemTest {
@@ -39,7 +39,7 @@ class DemoProcessesSystemTest {
         ByteArrayOutputStream bytes = new ByteArrayOutputStream();
         PrintStream out = new PrintStream(bytes, true, StandardCharsets.UTF_8);
         int code = new CommandLine(new DemoCli(out, new CountDownLatch(1))).execute("--processes", "--headless",
-                "--duration", "32", "--speed", "1", "--http-port", "0", "--status-every", "5",
+                "--duration", "32", "--speed", "2", "--http-port", "0", "--status-every", "5",
                 "--lost-after", String.valueOf(LOST_AFTER), "--kill", "r3@" + KILL_AT, "--summary", summaryFile.toString());
         String output = bytes.toString(StandardCharsets.UTF_8);
 
