@@ -5,6 +5,7 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
 import java.util.Arrays;
+import java.util.Map;
 import java.util.Optional;
 
 /**
@@ -154,6 +155,40 @@ public final class LogLines implements Closeable {
         }
         String raw = new String(line, at, end - at, StandardCharsets.UTF_8);
         return Optional.of(Optional.ofNullable(LineParser.unescape(raw)).orElse(raw));
+    }
+
+    /**
+     * The raw (still escaped) value of attribute {@code name}, taken from {@code pool} when the same bytes
+     * were seen before (markings and transition names repeat: no new string per line). The pool maps a
+     * hash of the bytes to the value; a collision is checked byte by byte and then not pooled.
+     */
+    public Optional<String> rawAttribute(String name, Map<Integer, String> pool) {
+        int at = find(name);
+        if (at < 0) {
+            return Optional.empty();
+        }
+        int h = attributeHash(name);
+        String known = pool.get(h);
+        if (known != null && attributeIs(name, known)) {
+            return Optional.of(known);
+        }
+        int end = at;
+        while (end < length && line[end] != '"') {
+            end++;
+        }
+        if (end == length) {
+            return Optional.empty();
+        }
+        String raw = new String(line, at, end - at, StandardCharsets.UTF_8);
+        if (known == null && pool.size() < 4096) {
+            pool.put(h, raw);
+        }
+        return Optional.of(raw);
+    }
+
+    /** An attribute value as written, unescaped (the five entities and character references). */
+    public static String unescape(String raw) {
+        return Optional.ofNullable(LineParser.unescape(raw)).orElse(raw);
     }
 
     /** Whether attribute {@code name} is there and its raw (escaped) value is exactly {@code value}, without decoding. */

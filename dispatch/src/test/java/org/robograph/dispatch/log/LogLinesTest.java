@@ -87,4 +87,17 @@ class LogLinesTest {
         LogLines other = LogLines.of("<status net=\"N\" id=\"i1\"/>".getBytes(StandardCharsets.UTF_8));
         assertThat(l.attributeHash("id")).isEqualTo(other.attributeHash("id")).isNotEqualTo(l.attributeHash("net"));
     }
+
+    @Test
+    void repeatedRawValuesComeFromThePool() {
+        java.util.Map<Integer, String> pool = new java.util.HashMap<>();
+        String first = LogLines.of("<status marking=\"[&quot;go&quot;]\"/>".getBytes(StandardCharsets.UTF_8))
+                .rawAttribute("marking", pool).orElseThrow();
+        String again = LogLines.of("<status id=\"x\" marking=\"[&quot;go&quot;]\"/>".getBytes(StandardCharsets.UTF_8))
+                .rawAttribute("marking", pool).orElseThrow();
+        assertThat(again).isSameAs(first).isEqualTo("[&quot;go&quot;]");
+        assertThat(LogLines.unescape(first)).isEqualTo("[\"go\"]");
+        assertThat(LogLines.of("<status marking=\"[]\"/>".getBytes(StandardCharsets.UTF_8)).rawAttribute("marking", pool))
+                .contains("[]");
+    }
 }

@@ -241,7 +241,7 @@ public final class MonitorViewModel implements AutoCloseable {
             snapshotAgain.add(dispatcher);
             return;
         }
-        client.query(SNAPSHOT, Map.of(), dispatcher, QUERY_TIMEOUT).whenComplete((r, err) -> ui.execute(() -> {
+        query(SNAPSHOT, Map.of(), dispatcher).whenComplete((r, err) -> ui.execute(() -> {
             snapshotInFlight.remove(dispatcher);
             if (err != null) {
                 status.set("No snapshot from " + dispatcher + ": " + err.getMessage());
@@ -252,6 +252,15 @@ public final class MonitorViewModel implements AutoCloseable {
                 attach(dispatcher);
             }
         }));
+    }
+
+    /** A query that fails as a future, also when the client is already closed (events still queued for the UI). */
+    private CompletableFuture<Reply> query(String type, Map<String, ?> data, String to) {
+        try {
+            return client.query(type, data, to, QUERY_TIMEOUT);
+        } catch (RuntimeException e) {
+            return CompletableFuture.failedFuture(e);
+        }
     }
 
     @SuppressWarnings("unchecked")
@@ -289,7 +298,7 @@ public final class MonitorViewModel implements AutoCloseable {
         if (nets.containsKey(hash) || !definitionsAsked.add(hash)) {
             return;
         }
-        client.query(DEFINITION, Map.of("hash", hash), dispatcher, QUERY_TIMEOUT).whenComplete((r, err) -> ui.execute(() -> {
+        query(DEFINITION, Map.of("hash", hash), dispatcher).whenComplete((r, err) -> ui.execute(() -> {
             if (err != null || !(r.data().get("xml") instanceof String xml)) {
                 definitionsAsked.remove(hash);
                 status.set("No definition of net " + hash + " from " + dispatcher);

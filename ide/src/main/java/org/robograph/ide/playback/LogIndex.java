@@ -41,6 +41,7 @@ public final class LogIndex implements Closeable {
     private final List<Replay> checkpoints = new ArrayList<>();
     private final List<String> problems = new ArrayList<>();
     private final List<String> truncated = new ArrayList<>();
+    private final Map<Integer, String> pool = new HashMap<>();
     private int count;
     private byte[] fileOf = new byte[1024];
     private long[] offsetOf = new long[1024];
@@ -97,7 +98,7 @@ public final class LogIndex implements Closeable {
                 maxTime = Math.max(maxTime, next.time);
                 add(next.file, next.lines.offset(), next.lines.length(), next.hash, maxTime, next.kind);
                 if (next.kind.ordinal() <= EventKind.OTHER_STATUS.ordinal()) {
-                    next.track(state).apply(next.lines, next.hash >= 0 ? hashes.get(next.hash) : null);
+                    next.track(state).apply(next.lines, next.hash >= 0 ? hashes.get(next.hash) : null, pool);
                 }
                 if (count % CHECKPOINT_EVERY == 0) {
                     checkpoints.add(state.copy());
@@ -258,7 +259,7 @@ public final class LogIndex implements Closeable {
 
     private void apply(Replay state, int file, int hash, LogLines status) {
         String id = status.attribute("id").orElse("?");
-        state.track(dispatchers[file], id).apply(status, hash >= 0 ? hashes.get(hash) : null);
+        state.track(dispatchers[file], id).apply(status, hash >= 0 ? hashes.get(hash) : null, pool);
     }
 
     private byte[] bytes(int e) {

@@ -15,9 +15,9 @@ final class Track {
     private String net = "?";
     private String hash = "";
     private String state = "?";
-    private String marking = "[]";
+    private String marking = "[]"; // as written: escaped JSON
     private final Map<String, String> vars;
-    private String lastFired;
+    private String lastFired; // as written: escaped
     private InstanceState shown;
 
     Track(String dispatcher, String id) {
@@ -38,8 +38,11 @@ final class Track {
         return dispatcher + " " + id;
     }
 
-    /** Applies a status line; {@code hash} is its net's hash, or null when the log does not hold the net. */
-    void apply(LogLines status, String netHash) {
+    /**
+     * Applies a status line; {@code hash} is its net's hash, or null when the log does not hold the net;
+     * {@code pool} shares the strings of repeated values (markings, transition names) between lines.
+     */
+    void apply(LogLines status, String netHash, Map<Integer, String> pool) {
         boolean fired = status.attributeIs("kind", "fired");
         String kind = fired ? "fired" : status.attribute("kind").orElse("?");
         state = switch (kind) {
@@ -53,10 +56,10 @@ final class Track {
         if (netHash != null) {
             hash = netHash;
         }
-        marking = status.attribute("marking").orElse("[]");
+        marking = status.rawAttribute("marking", pool).orElse("[]");
         status.attribute("vars").ifPresent(v -> vars.putAll(VarsDelta.split(v)));
         if (fired) {
-            lastFired = status.attribute("transition").orElse(null);
+            lastFired = status.rawAttribute("transition", pool).orElse(null);
         } else if (kind.equals("started")) {
             lastFired = null;
         }
@@ -78,8 +81,8 @@ final class Track {
         if (shown == null) {
             Map<String, Object> values = new LinkedHashMap<>();
             vars.forEach((k, v) -> values.put(k, VarsDelta.value(v)));
-            shown = new InstanceState(dispatcher, id, net, hash, state, LogIndex.marking(marking), values,
-                    Optional.ofNullable(lastFired));
+            shown = new InstanceState(dispatcher, id, net, hash, state, LogIndex.marking(LogLines.unescape(marking)),
+                    values, Optional.ofNullable(lastFired).map(LogLines::unescape));
         }
         return shown;
     }
