@@ -32,9 +32,9 @@ final class StateSpace {
     // a large long[] starts a region (G1 humongous object) plus a 16-byte header: 6 longs reach the next line
     private static final int BASE = 6;
     /** Most states expanded together (their successors generated, then hashed and looked up as a batch). */
-    private static final int BLOCK = 64;
+    private static final int BLOCK = 256;
     /** Successors a block's buffer holds (more when one state can have more). */
-    private static final int BLOCK_SUCCESSORS = 4096;
+    private static final int BLOCK_SUCCESSORS = 16384;
 
     private final Semantics semantics;
     private final int words;
@@ -137,7 +137,7 @@ final class StateSpace {
         // one block's successors: room for BLOCK states of a typical net, and always for one state's worst case
         long worst = (long) Math.max(1, tc);
         long capacity = Math.max(worst, BLOCK_SUCCESSORS);
-        long bufferBytes = capacity * (8L * words + 8) + (BLOCK + 1) * 4L;
+        long bufferBytes = capacity * (8L * words + 24) + (BLOCK + 1) * 4L;
         if (!fits(bufferBytes) || capacity * words > Integer.MAX_VALUE - 8) {
             stop(0, "max-memory is too small for the successor buffer");
             return;
@@ -150,6 +150,10 @@ final class StateSpace {
         long[] succ = new long[(int) (capacity * words)];
         int[] succT = new int[(int) capacity];
         int[] succH = new int[(int) capacity];
+        // within a block, successors met before (siblings share many): the first occurrence, and its state
+        int[] firstSeen = new int[(int) capacity];
+        int[] succTarget = new int[(int) capacity];
+        int[] local = new int[Integer.highestOneBit((int) capacity * 2 - 1) * 2];
         int[] first = new int[BLOCK + 1];
         long[] cur = new long[words];
         semantics.initial(cur);
@@ -181,16 +185,33 @@ final class StateSpace {
                 used += k;
             }
             first[n] = used;
-            // 2. hash them and touch their home slots in one tight loop: the cache misses overlap
+            // 2. hash them, find repeats within the block in a small local table, and touch the home slots of
+            // the others in the big one: those cache misses overlap instead of coming one after the other
             int mask = slotMask;
             long[] tab = table;
+            int localMask = Integer.highestOneBit(Math.max(1, used) * 2 - 1) * 2 - 1;
             for (int i = 0; i < used; i++) {
                 int h = hash(succ, i * words, words);
                 succH[i] = h;
-                int at = BASE + (h & mask) * stride;
-                // the home slot's line and the next one, where linear probing usually ends
-                sink += tab[at] + tab[Math.min(at + 8, tab.length - 1)];
+                int ls = (h ^ (h >>> 16)) & localMask;
+                while (true) {
+                    int j = local[ls] - 1;
+                    if (j < 0) {
+                        local[ls] = i + 1;
+                        firstSeen[i] = i;
+                        int at = BASE + (h & mask) * stride;
+                        // the home slot's line and the next one, where linear probing usually ends
+                        sink += tab[at] + tab[Math.min(at + 8, tab.length - 1)];
+                        break;
+                    }
+                    if (succH[j] == h && sameSuccessor(succ, i, j)) {
+                        firstSeen[i] = j;
+                        break;
+                    }
+                    ls = (ls + 1) & localMask;
+                }
             }
+            java.util.Arrays.fill(local, 0, localMask + 1, 0);
             // 3. look each one up (now in cache) and insert the new ones, in order: numbering is BFS order
             for (int j = 0; j < n; j++, s++) {
                 setEdgeStart(s, e);
@@ -203,9 +224,12 @@ final class StateSpace {
                 for (int i = from; i < to; i++) {
                     int off = i * words;
                     int h = succH[i];
-                    int slot = probe(succ, off, h);
                     int target;
-                    if (slot >= 0) {
+                    int seen = firstSeen[i];
+                    int slot = seen == i ? probe(succ, off, h) : 0;
+                    if (seen != i) {
+                        target = succTarget[seen];
+                    } else if (slot >= 0) {
                         target = (int) table[BASE + slot * stride] - 1;
                     } else {
                         if (count >= maxStates) {
@@ -220,6 +244,7 @@ final class StateSpace {
                         int free = slotMask == probed ? -1 - slot : freeSlot(h);
                         target = insert(succ, off, s, succT[i], h, free);
                     }
+                    succTarget[i] = target;
                     int page = (int) (e >>> EDGE_PAGE_BITS);
                     int at = (int) (e & EDGE_PAGE_MASK);
                     edgeTarget[page][at] = target;
@@ -339,6 +364,17 @@ final class StateSpace {
         bytes += (long) (next.length - old.length) * 8;
         table = next;
         slotMask = mask;
+    }
+
+    private boolean sameSuccessor(long[] succ, int i, int j) {
+        int a = i * words;
+        int b = j * words;
+        for (int w = 0; w < words; w++) {
+            if (succ[a + w] != succ[b + w]) {
+                return false;
+            }
+        }
+        return true;
     }
 
     private static int hash(long[] m, int off, int words) {
