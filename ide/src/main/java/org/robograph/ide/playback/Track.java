@@ -57,7 +57,7 @@ final class Track {
             hash = netHash;
         }
         marking = status.rawAttribute("marking", pool).orElse("[]");
-        status.attribute("vars").ifPresent(v -> vars.putAll(VarsDelta.split(v)));
+        status.attribute("vars").ifPresent(v -> VarsDelta.mergeInto(v, vars));
         if (fired) {
             lastFired = status.rawAttribute("transition", pool).orElse(null);
         } else if (kind.equals("started")) {

@@ -15,44 +15,57 @@ final class VarsDelta {
     /** Field name to JSON text of its value, in order; Jackson only when a name has escapes. */
     static Map<String, String> split(String json) {
         Map<String, String> out = new LinkedHashMap<>();
+        mergeInto(json, out);
+        return out;
+    }
+
+    /** Puts each top-level field of the object {@code json} into {@code out} (the index pass: no map per line). */
+    static void mergeInto(String json, Map<String, String> out) {
+        if (!splitInto(json, out)) {
+            out.putAll(viaJackson(json));
+        }
+    }
+
+    /** False when the text is not the simple form; {@code out} then has only whole fields put before. */
+    private static boolean splitInto(String json, Map<String, String> out) {
         int n = json.length();
         int i = skip(json, 0);
         if (i >= n || json.charAt(i) != '{') {
-            return viaJackson(json);
+            return false;
         }
         i = skip(json, i + 1);
         if (i < n && json.charAt(i) == '}') {
-            return out;
+            return true;
         }
         while (i < n) {
             if (json.charAt(i) != '"') {
-                return viaJackson(json);
+                return false;
             }
             int close = json.indexOf('"', i + 1);
-            if (close < 0 || json.lastIndexOf('\\', close) > i) {
-                return viaJackson(json);
+            if (close < 0 || hasBackslash(json, i + 1, close)) {
+                return false;
             }
             String name = json.substring(i + 1, close);
             i = skip(json, close + 1);
             if (i >= n || json.charAt(i) != ':') {
-                return viaJackson(json);
+                return false;
             }
             int start = skip(json, i + 1);
             int end = valueEnd(json, start);
             if (end < 0) {
-                return viaJackson(json);
+                return false;
             }
             out.put(name, json.substring(start, end).strip());
             i = skip(json, end);
             if (i < n && json.charAt(i) == ',') {
                 i = skip(json, i + 1);
             } else if (i < n && json.charAt(i) == '}') {
-                return out;
+                return true;
             } else {
-                return viaJackson(json);
+                return false;
             }
         }
-        return viaJackson(json);
+        return false;
     }
 
     /** Where the value starting at {@code i} ends (at the {@code ,} or {@code }} after it); -1 if never. */
@@ -81,6 +94,15 @@ final class VarsDelta {
             }
         }
         return -1;
+    }
+
+    private static boolean hasBackslash(String s, int from, int to) {
+        for (int k = from; k < to; k++) {
+            if (s.charAt(k) == '\\') {
+                return true;
+            }
+        }
+        return false;
     }
 
     private static int skip(String s, int i) {
