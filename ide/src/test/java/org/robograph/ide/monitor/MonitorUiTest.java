@@ -45,7 +45,9 @@ import org.testfx.util.WaitForAsyncUtils;
 @ExtendWith(ApplicationExtension.class)
 class MonitorUiTest {
     private static BrokerRig rig;
+    private static final java.util.concurrent.atomic.AtomicInteger SESSIONS = new java.util.concurrent.atomic.AtomicInteger();
     MainViewModel main;
+    BrokerSettingsStore settings;
 
     @BeforeAll
     static void startBrokerAndDispatcher() throws Exception {
@@ -63,8 +65,8 @@ class MonitorUiTest {
         EditorViewModel editor = new EditorViewModel(MessageCatalog.builtIn(), NetLibrary.builtIn(),
                 new NoPrompts(), new RecentFiles(dir.resolve("r.txt")));
         main = new MainViewModel(editor, new StartOptions(Optional.empty(), Optional.of("127.0.0.1:" + rig.port()), List.of(),
-                Optional.empty()), Platform::runLater, BrokerSettingsStore.inMemory());
-        main.monitor().nameProperty().set("ide/ui-test");
+                Optional.empty()), Platform::runLater, settings = BrokerSettingsStore.inMemory());
+        main.monitor().nameProperty().set("ide/ui-test-" + SESSIONS.incrementAndGet());
         stage.setScene(new Scene(new MainView(main), 1200, 760));
         stage.setOnHidden(e -> main.monitor().close());
         stage.show();
@@ -93,6 +95,15 @@ class MonitorUiTest {
         }
     }
 
+    private static javafx.scene.control.Tab tab(TabPane tabs, String id) {
+        return tabs.getTabs().stream().filter(t -> ("monitor-tab-" + id).equals(t.getId())).findFirst().orElseThrow();
+    }
+
+    /** The state line of instance {@code id}'s tab (read on the FX thread). */
+    private static String info(TabPane tabs, String id) {
+        return tab(tabs, id).getContent().lookup(".label") instanceof Label l ? l.getText() : "";
+    }
+
     private static <T> T fx(Callable<T> read) throws Exception {
         return WaitForAsyncUtils.asyncFx(read).get(5, TimeUnit.SECONDS);
     }
@@ -116,12 +127,11 @@ class MonitorUiTest {
         TabPane tabs = robot.lookup("#monitor-tabs").queryAs(TabPane.class);
         until("g's tab", () -> tabs.getTabs().stream().anyMatch(t -> "monitor-tab-g".equals(t.getId())));
         rig.module.publish("navigator_plan", Map.of("ok", true));
-        until("g in go", () -> tabs.getTabs().get(0).getContent().lookup(".label") instanceof Label l
-                && l.getText().contains("marking: [go]") && l.getText().contains("fired: path"));
+        until("g in go", () -> info(tabs, "g").contains("marking: [go]") && info(tabs, "g").contains("fired: path"));
 
         @SuppressWarnings("unchecked")
         ComboBox<String> transition = robot.lookup("#monitor-why-transition").queryAs(ComboBox.class);
-        robot.interact(() -> tabs.getSelectionModel().select(0));
+        robot.interact(() -> tabs.getSelectionModel().select(tab(tabs, "g")));
         until("g's transitions", () -> transition.getItems().contains("no_path"));
         robot.interact(() -> transition.setValue("no_path"));
         TextArea why = robot.lookup("#monitor-why").queryAs(TextArea.class);
@@ -139,7 +149,31 @@ class MonitorUiTest {
         robot.clickOn("#monitor-cancel");
         Label result = robot.lookup("#monitor-action-result").queryAs(Label.class);
         until("the cancel's outcome", () -> result.getText().contains("'g' ended: cancelled"));
-        until("g's tab shows the end", () -> tabs.getTabs().get(0).getContent().lookup(".label") instanceof Label l
-                && l.getText().contains("ended:cancelled"));
+        until("g's tab shows the end", () -> info(tabs, "g").contains("ended:cancelled"));
+    }
+
+    @Test
+    void theEditorsRunStartsTheOpenNetAndTheMonitorShowsIt(FxRobot robot) throws Exception {
+        assertThat(robot.lookup("#monitor-address").queryAs(javafx.scene.control.TextField.class).getText())
+                .isEqualTo("127.0.0.1:" + rig.port());
+        robot.clickOn("#monitor-connect");
+        until("the dispatcher from the catalog", () -> main.monitor().dispatchers().contains("r1/dispatch"));
+        assertThat(settings.load()).get().extracting(BrokerSettings::address).isEqualTo("127.0.0.1:" + rig.port());
+
+        robot.clickOn("#mode-editor");
+        robot.interact(() -> main.editor().openNet(NetLibrary.builtIn().find("GO_POINT").orElseThrow()));
+        @SuppressWarnings("unchecked")
+        ComboBox<String> dispatcher = robot.lookup("#run-dispatcher").queryAs(ComboBox.class);
+        robot.interact(() -> dispatcher.setValue("r1/dispatch"));
+        robot.clickOn("#run-args");
+        assertThat(fx(() -> robot.lookup("#run-args").queryAs(javafx.scene.control.TextField.class).getText()))
+                .isEqualTo("x=, y=, timeout=");
+        robot.interact(() -> robot.lookup("#run-args").queryAs(javafx.scene.control.TextField.class).setText("x=3, y=4"));
+        robot.clickOn("#run-on-dispatcher");
+        until("the monitor after Run", () -> main.modeProperty().get() == Mode.MONITOR);
+        TabPane tabs = robot.lookup("#monitor-tabs").queryAs(TabPane.class);
+        until("the run task's tab", () -> tabs.getTabs().stream().anyMatch(t -> t.getText().contains("(GO_POINT)")
+                && t.getText().contains("ide-ui-test-")));
+        assertThat(fx(() -> robot.lookup("#run-status").queryAs(Label.class).getText())).contains("Accepted by r1/dispatch");
     }
 }
