@@ -115,7 +115,10 @@ public final class Simulation implements AutoCloseable {
     public SimulatedRobot addRobot(String name, Pose start) {
         SimRobot body = world.addRobot(name, start);
         LoopbackCanBus.Network network = LoopbackCanBus.network();
-        RobotHardware hw = RobotHardware.attach(world, body, network, name.hashCode(), world.time());
+        // robots powered up at different moments: the k-th one's devices run 30 ms * k (mod 100 ms) behind
+        // the first's, so that fifty sonar rings, odometries and poses do not all go out in the same step
+        double phase = (robots.size() * 3 % 10) * DT;
+        RobotHardware hw = RobotHardware.attach(world, body, network, name.hashCode(), world.time() + phase);
         SimulatedRobot r = new SimulatedRobot(body, hw, network, Optional.empty());
         robots.put(name, r);
         truthGates.put(name, new RateGate<>(0, TRUTH_KEEP_ALIVE));
