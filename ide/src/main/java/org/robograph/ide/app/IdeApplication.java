@@ -45,7 +45,7 @@ public final class IdeApplication extends Application {
         MainViewModel vm = new MainViewModel(editor, options);
         MainView view = new MainView(vm);
         options.monitor().ifPresent(a -> {
-            Optional.ofNullable(System.getenv("ROBOGRAPH_TOKEN")).ifPresent(vm.monitor().tokenProperty()::set);
+            Optional.ofNullable(System.getenv("ROBOGRAPH_TOKEN")).ifPresent(vm.monitor().settings().tokenProperty()::set);
             vm.monitor().connectWithSettings();
         });
         stage.setScene(new Scene(view, 1200, 800));

@@ -33,7 +33,7 @@ public final class MainViewModel {
                          BrokerSettingsStore settings) {
         this.editor = editor;
         this.monitor = new MonitorViewModel(ui, settings);
-        options.monitor().ifPresent(monitor.addressProperty()::set);
+        options.monitor().ifPresent(monitor.settings().addressProperty()::set);
         this.run = new RunCommands(editor, monitor, mode, editor.library());
         this.options = options;
         mode.set(options.initialMode());

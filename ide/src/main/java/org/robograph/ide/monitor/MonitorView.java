@@ -52,14 +52,14 @@ public final class MonitorView extends BorderPane {
         TextField address = new TextField();
         address.setId("monitor-address");
         address.setPromptText("host:port");
-        address.textProperty().bindBidirectional(vm.addressProperty());
+        address.textProperty().bindBidirectional(vm.settings().addressProperty());
         TextField name = new TextField();
         name.setId("monitor-name");
-        name.textProperty().bindBidirectional(vm.nameProperty());
+        name.textProperty().bindBidirectional(vm.settings().nameProperty());
         PasswordField token = new PasswordField();
         token.setId("monitor-token");
         token.setPromptText("token (optional)");
-        token.textProperty().bindBidirectional(vm.tokenProperty());
+        token.textProperty().bindBidirectional(vm.settings().tokenProperty());
         Button connect = new Button("Connect");
         connect.setId("monitor-connect");
         connect.setOnAction(e -> vm.connectWithSettings());

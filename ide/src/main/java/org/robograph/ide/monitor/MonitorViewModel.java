@@ -57,10 +57,7 @@ public final class MonitorViewModel implements AutoCloseable {
     private OperatorActions actions;
     private String connectedTo = "no broker";
 
-    private final BrokerSettingsStore settingsStore;
-    private final StringProperty address = new SimpleStringProperty();
-    private final StringProperty clientName = new SimpleStringProperty();
-    private final StringProperty token = new SimpleStringProperty();
+    private final BrokerSettingsForm settings;
 
     /** Settings kept in memory only (tests, tools). */
     public MonitorViewModel(Executor ui) {
@@ -70,11 +67,7 @@ public final class MonitorViewModel implements AutoCloseable {
     /** {@code settings}: where the address, name and token are remembered across sessions. */
     public MonitorViewModel(Executor ui, BrokerSettingsStore settings) {
         this.ui = ui;
-        this.settingsStore = settings;
-        BrokerSettings s = settings.load().orElse(BrokerSettings.DEFAULTS);
-        address.set(s.address());
-        clientName.set(s.name());
-        token.set(s.token());
+        this.settings = new BrokerSettingsForm(settings);
     }
 
     /** Called on the UI executor with the broker's catalog after each connect (the editor's palette). */
@@ -88,25 +81,19 @@ public final class MonitorViewModel implements AutoCloseable {
     }
 
     /** The connect bar's fields, filled from the remembered settings. */
-    public StringProperty addressProperty() {
-        return address;
-    }
-
-    public StringProperty nameProperty() {
-        return clientName;
-    }
-
-    public StringProperty tokenProperty() {
-        return token;
+    public BrokerSettingsForm settings() {
+        return settings;
     }
 
     /** Connects with the connect bar's fields and remembers them for the next session. */
     public CompletableFuture<Void> connectWithSettings() {
-        BrokerSettings s = new BrokerSettings(address.get(), clientName.get(), token.get());
+        BrokerSettings s;
         try {
-            settingsStore.save(s);
+            s = settings.remember();
         } catch (java.io.UncheckedIOException e) {
             ui.execute(() -> status.set(e.getMessage()));
+            s = new BrokerSettings(settings.addressProperty().get(), settings.nameProperty().get(),
+                    settings.tokenProperty().get());
         }
         return connect(s.address(), s.name(), s.tokenIfAny());
     }

@@ -56,7 +56,7 @@ class RunOnDispatcherTest {
         rig.module.define("dock_request", Map.of("fields", Map.of("station", "string", "urgent", "boolean"),
                 "required", java.util.List.of("station")), false, "ask the base to dock");
         main = RunCommandsTest.goPointOpen(tmp, ui);
-        main.monitor().addressProperty().set("127.0.0.1:" + rig.port());
+        main.monitor().settings().addressProperty().set("127.0.0.1:" + rig.port());
         ui.submit(() -> main.monitor().connectWithSettings()).get(5, TimeUnit.SECONDS).get(10, TimeUnit.SECONDS);
 
         var dock = await(() -> main.editor().catalog().type("dock_request"), java.util.Optional::isPresent,

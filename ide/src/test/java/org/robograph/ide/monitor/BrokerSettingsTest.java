@@ -17,16 +17,16 @@ class BrokerSettingsTest {
     void aNewSessionStartsWithTheSettingsOfTheLastConnect() {
         BrokerSettingsStore store = BrokerSettingsStore.inMemory();
         try (MonitorViewModel first = new MonitorViewModel(Runnable::run, store)) {
-            assertThat(first.addressProperty().get()).isEqualTo(BrokerSettings.DEFAULTS.address());
-            first.addressProperty().set("127.0.0.1:1"); // nothing listens: the connect fails, the settings stay
-            first.nameProperty().set("ide/alice");
-            first.tokenProperty().set("s3cret");
+            assertThat(first.settings().addressProperty().get()).isEqualTo(BrokerSettings.DEFAULTS.address());
+            first.settings().addressProperty().set("127.0.0.1:1"); // nothing listens: the connect fails, the settings stay
+            first.settings().nameProperty().set("ide/alice");
+            first.settings().tokenProperty().set("s3cret");
             first.connectWithSettings();
         }
         try (MonitorViewModel second = new MonitorViewModel(Runnable::run, store)) {
-            assertThat(second.addressProperty().get()).isEqualTo("127.0.0.1:1");
-            assertThat(second.nameProperty().get()).isEqualTo("ide/alice");
-            assertThat(second.tokenProperty().get()).isEqualTo("s3cret");
+            assertThat(second.settings().addressProperty().get()).isEqualTo("127.0.0.1:1");
+            assertThat(second.settings().nameProperty().get()).isEqualTo("ide/alice");
+            assertThat(second.settings().tokenProperty().get()).isEqualTo("s3cret");
         }
     }
 
@@ -45,8 +45,8 @@ class BrokerSettingsTest {
     void nothingSavedYetMeansTheDefaults() {
         assertThat(BrokerSettingsStore.file(tmp.resolve("none.properties")).load()).isEmpty();
         try (MonitorViewModel vm = new MonitorViewModel(Runnable::run, BrokerSettingsStore.file(tmp.resolve("none.properties")))) {
-            assertThat(vm.nameProperty().get()).isEqualTo("ide/monitor");
-            assertThat(vm.tokenProperty().get()).isEmpty();
+            assertThat(vm.settings().nameProperty().get()).isEqualTo("ide/monitor");
+            assertThat(vm.settings().tokenProperty().get()).isEmpty();
         }
     }
 }

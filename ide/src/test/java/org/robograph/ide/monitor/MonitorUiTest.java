@@ -66,7 +66,7 @@ class MonitorUiTest {
                 new NoPrompts(), new RecentFiles(dir.resolve("r.txt")));
         main = new MainViewModel(editor, new StartOptions(Optional.empty(), Optional.of("127.0.0.1:" + rig.port()), List.of(),
                 Optional.empty()), Platform::runLater, settings = BrokerSettingsStore.inMemory());
-        main.monitor().nameProperty().set("ide/ui-test-" + SESSIONS.incrementAndGet());
+        main.monitor().settings().nameProperty().set("ide/ui-test-" + SESSIONS.incrementAndGet());
         stage.setScene(new Scene(new MainView(main), 1200, 760));
         stage.setOnHidden(e -> main.monitor().close());
         stage.show();
