@@ -187,6 +187,7 @@ final class DemoProcesses {
                     + " robots; speed " + options.speed() + "x"
                     + options.duration().map(d -> ", " + d + " simulated seconds").orElse(", until Ctrl-C"));
             long zero = System.currentTimeMillis() + 200;
+            long zeroWall = System.nanoTime() + 200_000_000L;
             time.start(zero);
             for (Child c : children) {
                 c.send("start " + zero);
@@ -199,6 +200,11 @@ final class DemoProcesses {
             Map<String, Double> kills = new LinkedHashMap<>(options.kills());
             List<String> failures = new ArrayList<>();
             while (true) {
+                if (stop.getCount() == 0) {
+                    // checked first: a signal to the whole process group (SIGTERM) also ends the parts
+                    out.println("stopping (interrupted)");
+                    break;
+                }
                 for (Child c : children) {
                     if (!c.killed && !c.process.isAlive() && failures.stream().noneMatch(f -> f.startsWith(c.name + " "))) {
                         failures.add(c.name + " exited with " + c.process.exitValue() + c.errorTail());
@@ -248,7 +254,8 @@ final class DemoProcesses {
             }
             demo.printStatus(time.elapsed(), monitor);
             double simulated = time.elapsed();
-            double wallSeconds = (System.nanoTime() - simStartWall) / 1e9;
+            // simulated time counts from the shared zero, before the robots were located
+            double wallSeconds = (System.nanoTime() - zeroWall) / 1e9;
             summary = new LinkedHashMap<>();
             summary.put("scenario", options.scenario());
             summary.put("world", scenario.world().name());
