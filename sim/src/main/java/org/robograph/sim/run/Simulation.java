@@ -80,6 +80,7 @@ public final class Simulation implements AutoCloseable {
     private volatile LongConsumer stepLateness = late -> { };
     private JipcClient probe;
     private volatile double busTime = Double.NaN;
+    private final Object probeLock = new Object();
     private double nextProbe;
     private volatile long busWaitNanos;
     private Thread thread;
@@ -141,7 +142,10 @@ public final class Simulation implements AutoCloseable {
                         "Simulator: its simulated time (s), 20 Hz, read back by itself to know how far behind the bus is.");
                 c.subscribe(CLOCK_PROBE, c.name(), true, m -> {
                     if (m.data().get("t") instanceof Number t) {
-                        busTime = t.doubleValue();
+                        synchronized (probeLock) {
+                            busTime = t.doubleValue();
+                            probeLock.notifyAll();
+                        }
                     }
                 });
                 probe = c;
@@ -254,10 +258,10 @@ public final class Simulation implements AutoCloseable {
         }
         long start = System.nanoTime();
         long deadline = start + 1_000_000_000L;
-        while (running && world.time() - busTime > MAX_AHEAD_OF_BUS && System.nanoTime() < deadline) {
-            java.util.concurrent.locks.LockSupport.parkNanos(200_000);
-            if (Thread.interrupted()) {
-                throw new InterruptedException();
+        synchronized (probeLock) {
+            long left;
+            while (running && world.time() - busTime > MAX_AHEAD_OF_BUS && (left = deadline - System.nanoTime()) > 0) {
+                probeLock.wait(Math.max(1, left / 1_000_000));
             }
         }
         busWaitNanos += System.nanoTime() - start;
