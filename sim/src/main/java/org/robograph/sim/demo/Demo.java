@@ -206,6 +206,7 @@ public final class Demo {
                     out.println("while stopping: " + e);
                 }
             }
+            DemoProcesses.deleteTree(dir);
         }
         printSummary(summary);
         return summary;

@@ -407,7 +407,8 @@ final class DemoProcesses {
         return all;
     }
 
-    private static void deleteTree(Path dir) {
+    /** Deletes {@code dir} and what it holds (the demo's nets, world copy, ACL and token files). */
+    static void deleteTree(Path dir) {
         try (Stream<Path> walk = Files.walk(dir)) {
             walk.sorted(Comparator.reverseOrder()).forEach(p -> p.toFile().delete());
         } catch (IOException e) {
