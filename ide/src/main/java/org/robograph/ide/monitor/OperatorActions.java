@@ -30,6 +30,8 @@ public final class OperatorActions {
     private final JipcClient client;
     private final Executor ui;
     private final Map<String, CompletableFuture<Outcome>> pending = new HashMap<>();
+    /** The keys of pending cancels: only a cancel is answered by the task's end. */
+    private final java.util.Set<String> cancels = new java.util.HashSet<>();
     private final AtomicLong ids = new AtomicLong();
 
     OperatorActions(JipcClient client, Executor ui) {
@@ -55,6 +57,7 @@ public final class OperatorActions {
 
     CompletableFuture<Outcome> cancel(String dispatcher, Map<String, Object> cancel) {
         String id = String.valueOf(cancel.get("id"));
+        cancels.add(dispatcher + " " + id);
         return send(dispatcher, TaskRequests.CANCEL, cancel, dispatcher + " " + id, "cancel of '" + id + "'");
     }
 
@@ -97,16 +100,21 @@ public final class OperatorActions {
 
     /** A task ended: the answer to a cancel of it. */
     void onEnded(String dispatcher, String id, String status) {
-        finish(dispatcher + " " + id, new Outcome(status.equals("cancelled"), "'" + id + "' ended: " + status));
+        String key = dispatcher + " " + id;
+        if (cancels.contains(key)) {
+            finish(key, new Outcome(status.equals("cancelled"), "'" + id + "' ended: " + status));
+        }
     }
 
     private void finish(String key, Outcome outcome) {
+        cancels.remove(key);
         Optional.ofNullable(pending.remove(key)).ifPresent(f -> f.complete(outcome));
     }
 
     /** Only if {@code answer} is still the request waiting under {@code key} (a later one may reuse the key). */
     private void finish(String key, CompletableFuture<Outcome> answer, Outcome outcome) {
         if (pending.remove(key, answer)) {
+            cancels.remove(key);
             answer.complete(outcome);
         }
     }
