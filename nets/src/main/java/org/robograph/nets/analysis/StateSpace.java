@@ -4,15 +4,16 @@ import java.util.function.BooleanSupplier;
 
 /**
  * The reachability graph, explored breadth-first. An open-addressing hash table (linear probing) holds each
- * state's marking words <em>inline</em> with its hash and index, so a probe reads one cache line and never
- * the arena; the successors of a state are generated into a reusable buffer and all their slots are
- * touched before any is compared, so the memory loads overlap. States are numbered in discovery order; a
- * paged {@code long[]} arena gives the marking of state {@code i} (at offset {@code (i mod PAGE) * words}
- * of page {@code i / PAGE}), read sequentially as the queue advances: the BFS queue is the state numbering
- * itself. Per state a parent pointer and parent transition (shortest firing sequences); successor lists in
- * compressed-row form. No object per state; growth adds pages instead of copying. Bounded by
- * {@link Limits} and a cancel test: when one stops it the graph holds the states found so far and
- * {@link #complete()} is false.
+ * state's marking words <em>inline</em> with its hash and number, so a probe reads the table and never the
+ * arena. States are expanded in blocks: the successors of up to {@value #BLOCK} states are generated into one
+ * reusable buffer, repeats within the block are found in a small local table, and the home slots of the
+ * others are touched in one tight loop before any is looked up, so their cache and TLB misses overlap.
+ * States are numbered in discovery order; a paged {@code long[]} arena gives the marking of state {@code i}
+ * (at offset {@code (i mod PAGE) * words} of page {@code i / PAGE}), read sequentially as the queue
+ * advances: the BFS queue is the numbering itself. Per state a parent pointer and parent transition
+ * ({@code int} arrays; shortest firing sequences); successor lists in compressed-row form. No object per
+ * state; growth adds pages instead of copying. Bounded by {@link Limits} and a cancel test: when one stops it
+ * the graph holds the states found so far and {@link #complete()} is false.
  */
 final class StateSpace {
     /** Stop reason of a cancelled exploration. */
@@ -29,8 +30,6 @@ final class StateSpace {
     private static final int EDGE_PAGE_MASK = EDGE_PAGE - 1;
     private static final long MAX_EDGES = Integer.MAX_VALUE - 1;
     private static final int MIN_SLOTS = 1024;
-    // a large long[] starts a region (G1 humongous object) plus a 16-byte header: 6 longs reach the next line
-    private static final int BASE = 6;
     /** Most states expanded together (their successors generated, then hashed and looked up as a batch). */
     private static final int BLOCK = 256;
     /** Successors a block's buffer holds (more when one state can have more). */
@@ -47,8 +46,7 @@ final class StateSpace {
     private int[][] parentTransition = new int[16][];
     private int[][] edgeStart = new int[16][];
     private int statePages;
-    // slot i at table[BASE + i * stride]: (hash << 32 | state index + 1), 0 when empty, then the marking's
-    // words; stride a power of two up to a cache line, and BASE puts slots on line boundaries in a large array
+    // slot i at table[i * stride]: (hash << 32 | state index + 1), 0 when empty, then the marking's words
     private final int stride;
     private long[] table;
     private int slotMask;
@@ -72,7 +70,7 @@ final class StateSpace {
     private StateSpace(Semantics semantics, Limits limits, BooleanSupplier cancel) {
         this.semantics = semantics;
         this.words = semantics.words();
-        this.stride = words + 1 <= 8 ? Integer.highestOneBit(2 * words + 1) : words + 1;
+        this.stride = words + 1;
         this.maxStates = Math.min(limits.maxStates(), Integer.MAX_VALUE - 1);
         this.memoryBudget = Math.min(limits.maxMemory(), available(limits.maxMemory()));
         this.cancel = cancel;
@@ -126,12 +124,12 @@ final class StateSpace {
 
     private void run() {
         int tc = semantics.transitionCount();
-        long tableBytes = ((long) MIN_SLOTS * stride + BASE) * 8;
+        long tableBytes = ((long) MIN_SLOTS * stride) * 8;
         if (!fits(tableBytes)) {
             stop(0, "max-memory is too small for the hash table");
             return;
         }
-        table = new long[MIN_SLOTS * stride + BASE];
+        table = new long[MIN_SLOTS * stride];
         slotMask = MIN_SLOTS - 1;
         bytes = tableBytes;
         // one block's successors: room for BLOCK states of a typical net, and always for one state's worst case
@@ -199,8 +197,8 @@ final class StateSpace {
                     if (j < 0) {
                         local[ls] = i + 1;
                         firstSeen[i] = i;
-                        int at = BASE + (h & mask) * stride;
-                        // the home slot's line and the next one, where linear probing usually ends
+                        int at = (h & mask) * stride;
+                        // the home slot's line and the next one: a slot may straddle two, and probing goes on
                         sink += tab[at] + tab[Math.min(at + 8, tab.length - 1)];
                         break;
                     }
@@ -230,7 +228,7 @@ final class StateSpace {
                     if (seen != i) {
                         target = succTarget[seen];
                     } else if (slot >= 0) {
-                        target = (int) table[BASE + slot * stride] - 1;
+                        target = (int) table[slot * stride] - 1;
                     } else {
                         if (count >= maxStates) {
                             stop(s, "max-states (" + maxStates + ") reached");
@@ -338,8 +336,8 @@ final class StateSpace {
         // load factor at most 0.7; growing needs the old and the new table at once
         long slots = (long) slotMask + 1;
         if ((long) count * 10 >= slots * 7) {
-            long newBytes = (slots * 2 * stride + BASE) * 8;
-            if (slots * 2 * stride + BASE > Integer.MAX_VALUE - 8 || !fits(newBytes)) {
+            long newBytes = (slots * 2 * stride) * 8;
+            if (slots * 2 * stride > Integer.MAX_VALUE - 8 || !fits(newBytes)) {
                 return false;
             }
             rehash((int) (slots * 2));
@@ -349,16 +347,16 @@ final class StateSpace {
 
     private void rehash(int slots) {
         long[] old = table;
-        long[] next = new long[slots * stride + BASE];
+        long[] next = new long[slots * stride];
         int mask = slots - 1;
-        for (int from = BASE; from < old.length; from += stride) {
+        for (int from = 0; from < old.length; from += stride) {
             long entry = old[from];
             if (entry != 0) {
                 int slot = (int) (entry >>> 32) & mask;
-                while (next[BASE + slot * stride] != 0) {
+                while (next[slot * stride] != 0) {
                     slot = (slot + 1) & mask;
                 }
-                System.arraycopy(old, from, next, BASE + slot * stride, words + 1);
+                System.arraycopy(old, from, next, slot * stride, words + 1);
             }
         }
         bytes += (long) (next.length - old.length) * 8;
@@ -393,7 +391,7 @@ final class StateSpace {
         final int words = this.words;
         int slot = h & slotMask;
         while (true) {
-            int base = BASE + slot * stride;
+            int base = slot * stride;
             long entry = t[base];
             if (entry == 0) {
                 return -1 - slot;
@@ -416,7 +414,7 @@ final class StateSpace {
 
     private int freeSlot(int h) {
         int slot = h & slotMask;
-        while (table[BASE + slot * stride] != 0) {
+        while (table[slot * stride] != 0) {
             slot = (slot + 1) & slotMask;
         }
         return slot;
@@ -429,7 +427,7 @@ final class StateSpace {
         System.arraycopy(m, off, arena[page], at * words, words);
         parent[page][at] = from;
         parentTransition[page][at] = transition;
-        int base = BASE + slot * stride;
+        int base = slot * stride;
         table[base] = ((long) h << 32) | (idx + 1L);
         System.arraycopy(m, off, table, base + 1, words);
         return idx;
