@@ -24,6 +24,8 @@ import org.robograph.jipc.client.JipcClient;
 public final class FleetMonitor implements AutoCloseable {
     /** A patrol GO_POINT that ends "reached" farther than this from every point of the robot's route is not counted. */
     public static final double VISIT_RADIUS = 0.6;
+    /** A robot whose ground truth moved more than this (m) since the last time counted as moving, moved. */
+    public static final double MOVED = 0.05;
     private static final boolean TRACE = Boolean.getBoolean("robograph.demo.trace");
     private final JipcClient client;
     private final Scenario scenario;
@@ -56,6 +58,9 @@ public final class FleetMonitor implements AutoCloseable {
         final List<String> visited = new ArrayList<>();
         int falseArrivals;
         Double lastVisitAt;
+        Double lastMoveAt;
+        double movedFromX = Double.NaN;
+        double movedFromY = Double.NaN;
     }
 
     /** {@code client} null: fed by the caller (tests), closing does nothing. */
@@ -96,6 +101,13 @@ public final class FleetMonitor implements AutoCloseable {
             s.x = num(d.get("x"));
             s.y = num(d.get("y"));
             s.theta = d.get("theta") instanceof Number t ? t.doubleValue() : 0;
+            if (Double.isNaN(s.movedFromX) || Math.hypot(s.x - s.movedFromX, s.y - s.movedFromY) > MOVED) {
+                if (!Double.isNaN(s.movedFromX)) {
+                    s.lastMoveAt = round(now.getAsDouble());
+                }
+                s.movedFromX = s.x;
+                s.movedFromY = s.y;
+            }
         }
     }
 
@@ -422,6 +434,7 @@ public final class FleetMonitor implements AutoCloseable {
             r.put("pointsVisited", s.visited.size());
             r.put("visited", List.copyOf(s.visited));
             r.put("lastVisitAt", s.lastVisitAt);
+            r.put("lastMoveAt", s.lastMoveAt);
             r.put("reachedAwayFromRoute", s.falseArrivals);
             r.put("x", Double.isNaN(s.x) ? null : round(s.x));
             r.put("y", Double.isNaN(s.y) ? null : round(s.y));

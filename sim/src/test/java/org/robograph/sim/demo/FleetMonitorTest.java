@@ -49,6 +49,15 @@ class FleetMonitorTest {
     }
 
     @Test
+    void aRobotMovesWhenItsGroundTruthDoes() {
+        now = 7;
+        pose("r1", 2.01, 6);
+        now = 8;
+        pose("r2", 9.5, 6);
+        assertThat(list("robots")).extracting(r -> r.get("lastMoveAt")).containsExactly(null, 8.0, null);
+    }
+
+    @Test
     void anAlarmTakenAtOnceIsNotQueued() {
         alarm(5, 10);
         fleetFired(5, "alarm_r2");

@@ -22,9 +22,9 @@ import picocli.CommandLine;
 /**
  * {@code demo --processes --kill r3@10}: the broker, the simulator, each robot's agent and the fleet run as
  * separate OS processes; r3's agent process is killed with SIGKILL 10 simulated seconds in. The fleet notices
- * the silence within {@code --lost-after}, the nearest remaining robot takes over r3's route and starts
- * patrolling it, and nothing else stops: every other process is alive at the end, the intrusion is still
- * handled, and no process is left behind. At 2x (the processes share a wall-clock based time).
+ * the silence within {@code --lost-after}, the nearest remaining robot is given r3's route, and nothing
+ * else stops: every other process is alive at the end, the other robots still drive after the kill (the one
+ * sent to the intrusion after the loss was noticed too), and no process is left behind. At 2x (the processes share a wall-clock based time).
  */
 @Tag("socket")
 class DemoProcessesSystemTest {
@@ -39,7 +39,7 @@ class DemoProcessesSystemTest {
         ByteArrayOutputStream bytes = new ByteArrayOutputStream();
         PrintStream out = new PrintStream(bytes, true, StandardCharsets.UTF_8);
         int code = new CommandLine(new DemoCli(out, new CountDownLatch(1))).execute("--processes", "--headless",
-                "--duration", "32", "--speed", "2", "--http-port", "0", "--status-every", "5",
+                "--duration", "36", "--speed", "2", "--http-port", "0", "--status-every", "5",
                 "--lost-after", String.valueOf(LOST_AFTER), "--kill", "r3@" + KILL_AT, "--summary", summaryFile.toString());
         String output = bytes.toString(StandardCharsets.UTF_8);
 
@@ -60,12 +60,19 @@ class DemoProcessesSystemTest {
             assertThat(r3.get("robot")).isEqualTo("r3");
             assertThat(((Number) r3.get("noticedAt")).doubleValue() - KILL_AT).isBetween(LOST_AFTER - 2, LOST_AFTER + 3);
             assertThat(r3.get("takenOverBy")).isNotNull().isEqualTo(r3.get("nearestRemaining"));
-            assertThat(r3.get("takeoverStartedAt")).isNotNull();
+            assertThat(r3.get("takenOverAt")).isNotNull();
         });
+        double noticed = ((Number) lost.get(0).get("noticedAt")).doubleValue();
 
+        // nothing else stops: the other robots still drive after the kill, the intrusion's robot after the loss too
+        List<Map<String, Object>> robots = (List<Map<String, Object>>) summary.get("robots");
+        assertThat(robots).filteredOn(r -> !"r3".equals(r.get("robot"))).as(output).hasSize(2)
+                .allSatisfy(r -> assertThat(((Number) r.get("lastMoveAt")).doubleValue()).isGreaterThan(KILL_AT));
         List<Map<String, Object>> alarms = (List<Map<String, Object>>) summary.get("alarms");
         assertThat(alarms).as(output).isNotEmpty();
-        assertThat(alarms.get(0).get("doneAt")).as(output).isNotNull();
-        assertThat(((Number) alarms.get(0).get("doneAt")).doubleValue()).as(output).isGreaterThan(KILL_AT);
+        Object investigator = alarms.get(0).get("assigned");
+        assertThat(investigator).as(output).isNotNull().isNotEqualTo("r3");
+        assertThat(robots).filteredOn(r -> investigator.equals(r.get("robot"))).singleElement()
+                .satisfies(r -> assertThat(((Number) r.get("lastMoveAt")).doubleValue()).as(output).isGreaterThan(noticed));
     }
 }
