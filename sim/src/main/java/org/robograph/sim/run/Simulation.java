@@ -36,8 +36,8 @@ import org.robograph.sim.world.World;
  * thread goes through {@link #call(Function)}, which runs it between two steps. A paced loop reports how
  * late each step is ({@link #onStepLateness(LongConsumer)}).
  *
- * <p>A paced simulation with clients does not run further ahead of the bus than the robots' control loops
- * tolerate: the first robot's {@code robot/sim} publishes the simulated time ({@code sim_clock{t}}, every
+ * <p>A paced simulation faster than real time with clients does not run further ahead of the bus than the
+ * robots' control loops tolerate: the first robot's {@code robot/sim} publishes the simulated time ({@code sim_clock{t}}, every
  * {@link #PROBE_PERIOD}) and reads it back through the broker; while the last one back is more than
  * {@link #MAX_AHEAD_OF_BUS} old, the loop waits (up to a wall second at a time) and its clock's schedule
  * slips by the wait ({@link #busWait()}). At 20x a broker hop of 10 ms of wall time is a fifth of a second of
@@ -250,9 +250,13 @@ public final class Simulation implements AutoCloseable {
         }
     }
 
-    /** Waits while the bus is more than {@link #MAX_AHEAD_OF_BUS} behind (paced loop with clients only). */
+    /**
+     * Waits while the bus is more than {@link #MAX_AHEAD_OF_BUS} behind: a paced loop faster than real time,
+     * with clients. At real time the world is the wall clock, as for a real robot, and a slow bus is a
+     * finding of the run, not something to hide by holding the world.
+     */
     private void awaitBus() throws InterruptedException {
-        if (probe == null || !running || clock.isVirtual() || Double.isNaN(busTime)
+        if (probe == null || !running || clock.isVirtual() || clock.speed() <= 1 || Double.isNaN(busTime)
                 || world.time() - busTime <= MAX_AHEAD_OF_BUS) {
             return;
         }
