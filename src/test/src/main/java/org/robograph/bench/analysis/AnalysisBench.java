@@ -23,12 +23,13 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 
 /**
- * States per second of the binary analyzer (the dispatcher's FiringRule) on the scalable models:
+ * States per second of the binary analyzer (the dispatcher's FiringRule, compiled into masks) on the scalable models:
  * dining philosophers N=5..12, token rings, and two nets of 100+ places explored up to
  * {@code --goal-states}. Each row is the explorations with the least CPU time of {@code --runs} (after one
  * warm-up; the large rows run once). Wall and CPU time are both shown because the machine may be shared:
  * "st/cpu-s" is states per CPU-second of the exploring thread. "store" is the analyzer's own arrays,
- * "heap peak" the JVM's peak heap use over the whole run (post-exploration passes included).
+ * "heap peak" the JVM's peak heap use over the whole run (post-exploration passes included). The system load
+ * average before and after is printed too: on a shared machine both wall and CPU time grow with it.
  */
 @Command(name = "analysis", mixinStandardHelpOptions = true,
         description = "Reachability throughput (states/s) and memory on philosophers and token rings.")
@@ -59,6 +60,7 @@ public final class AnalysisBench implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         long memory = Limits.parseSize(maxMemory);
+        double loadBefore = ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage();
         List<Row> rows = new ArrayList<>();
         int maxPhil = quick ? 8 : 12;
         for (int n = 5; n <= maxPhil; n++) {
@@ -81,15 +83,19 @@ public final class AnalysisBench implements Callable<Integer> {
                     r.places(), r.transitions(), r.states(), r.edges(), r.complete() ? "yes" : "no", r.seconds(),
                     r.cpuSeconds(), r.statesPerSecond(), r.statesPerCpuSecond(), r.storeMiB());
         }
-        System.out.printf(Locale.ROOT, "JVM heap peak %.1f MiB (max heap %.1f MiB), %d processors; binary semantics"
-                        + " via FiringRule, guards and triggers abstracted%n",
+        double loadAfter = ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage();
+        System.out.printf(Locale.ROOT, "JVM heap peak %.1f MiB (max heap %.1f MiB), %d processors, load average %.1f"
+                        + " before / %.1f after; binary semantics (FiringRule compiled into masks), guards and"
+                        + " triggers abstracted%n",
                 heapPeak / 1048576.0, Runtime.getRuntime().maxMemory() / 1048576.0,
-                Runtime.getRuntime().availableProcessors());
+                Runtime.getRuntime().availableProcessors(), loadBefore, loadAfter);
         if (json != null) {
             Map<String, Object> out = new LinkedHashMap<>();
             out.put("rows", rows);
             out.put("heap_peak_bytes", heapPeak);
             out.put("max_heap_bytes", Runtime.getRuntime().maxMemory());
+            out.put("load_average_before", loadBefore);
+            out.put("load_average_after", loadAfter);
             new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT).writeValue(json.toFile(), out);
         }
         return 0;
