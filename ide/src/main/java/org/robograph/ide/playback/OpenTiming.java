@@ -13,7 +13,7 @@ import java.util.Random;
  * opening, then random seeks (fixed seed, so runs compare) and a seek to the middle time.
  */
 public record OpenTiming(int events, double openMs, double openCpuMs, int seeks, double firstSeekMs,
-                         double worstSeekMs, double meanSeekMs, double seekTimeMs) {
+                         double worstSeekMs, double worstSeekCpuMs, double meanSeekMs, double seekTimeMs) {
     private static final ThreadMXBean THREADS = ManagementFactory.getThreadMXBean();
 
 
@@ -29,12 +29,15 @@ public record OpenTiming(int events, double openMs, double openCpuMs, int seeks,
             Random r = new Random(8);
             double first = 0;
             double worst = 0;
+            double worstCpu = 0;
             double total = 0;
             for (int i = 0; i < seeks; i++) {
                 int p = r.nextInt(n + 1);
+                long c = cpuNanos();
                 long s = System.nanoTime();
                 vm.seek(p);
                 double ms = millisSince(s);
+                worstCpu = Math.max(worstCpu, (cpuNanos() - c) / 1e6);
                 if (i == 0) {
                     first = ms;
                 }
@@ -44,7 +47,7 @@ public record OpenTiming(int events, double openMs, double openCpuMs, int seeks,
             double middle = vm.index().map(x -> x.endTime() / 2).orElse(0.0);
             long s = System.nanoTime();
             vm.seekTime(middle);
-            return new OpenTiming(n, openMs, openCpuMs, seeks, first, worst, seeks == 0 ? 0 : total / seeks,
+            return new OpenTiming(n, openMs, openCpuMs, seeks, first, worst, worstCpu, seeks == 0 ? 0 : total / seeks,
                     millisSince(s));
         } finally {
             vm.close();
@@ -63,7 +66,7 @@ public record OpenTiming(int events, double openMs, double openCpuMs, int seeks,
     @Override
     public String toString() {
         return String.format(Locale.ROOT, "play-logger: %d events opened in %.0f ms (%.0f ms CPU of this thread); "
-                + "%d random seeks: first %.1f ms, worst %.1f ms, mean %.2f ms; seek to a time %.1f ms", events, openMs,
-                openCpuMs, seeks, firstSeekMs, worstSeekMs, meanSeekMs, seekTimeMs);
+                + "%d random seeks: first %.1f ms, worst %.1f ms (%.1f ms CPU), mean %.2f ms; seek to a time %.1f ms",
+                events, openMs, openCpuMs, seeks, firstSeekMs, worstSeekMs, worstSeekCpuMs, meanSeekMs, seekTimeMs);
     }
 }
