@@ -175,5 +175,18 @@ class MonitorUiTest {
         until("the run task's tab", () -> tabs.getTabs().stream().anyMatch(t -> t.getText().contains("(GO_POINT)")
                 && t.getText().contains("ide-ui-test-")));
         assertThat(fx(() -> robot.lookup("#run-status").queryAs(Label.class).getText())).contains("Accepted by r1/dispatch");
+
+        // the operator's Start: the dispatcher is preselected, the net and the arguments typed
+        @SuppressWarnings("unchecked")
+        ComboBox<String> net = robot.lookup("#monitor-start-net").queryAs(ComboBox.class);
+        robot.interact(() -> net.getEditor().setText("GO_POINT"));
+        robot.clickOn("#monitor-start-id").write("op2");
+        robot.clickOn("#monitor-start-args").write("x=5, y=6");
+        robot.clickOn("#monitor-start");
+        Label result = robot.lookup("#monitor-action-result").queryAs(Label.class);
+        until("the start's outcome", () -> result.getText().contains("Accepted by r1/dispatch: 'op2'"));
+        until("op2's tab", () -> tabs.getTabs().stream().anyMatch(t -> "monitor-tab-op2".equals(t.getId())));
+        assertThat(fx(() -> main.monitor().instance("r1/dispatch", "op2").orElseThrow().params()))
+                .containsEntry("x", 5).containsEntry("y", 6);
     }
 }
