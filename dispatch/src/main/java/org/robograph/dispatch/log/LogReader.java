@@ -102,22 +102,20 @@ public final class LogReader {
         return fast != null ? fast : parseStax(lineNo, text);
     }
 
-    /** What one read has seen so far: the header, problems, a pending bad line, the truncated tail. */
+    /** What one read has seen so far: the header, and the damage by {@link LogDamage}'s rules. */
     private static final class Session {
         private final String name;
         private final Consumer<Entry> consumer;
+        private final LogDamage damage;
         private Map<String, String> header = Map.of();
-        private final List<String> problems = new ArrayList<>();
-        private Optional<String> truncated = Optional.empty();
         private long entries;
-        private String pendingBad;
-        private int pendingBadLine;
         private boolean first = true;
         private boolean failed;
 
         Session(String name, Consumer<Entry> consumer) {
             this.name = name;
             this.consumer = consumer;
+            this.damage = new LogDamage(name);
         }
 
         /** Takes one line (stripped); false when reading must stop. */
@@ -130,7 +128,7 @@ public final class LogReader {
                 try {
                     header = parseHeader(text);
                 } catch (XMLStreamException | IllegalArgumentException e) {
-                    problems.add(name + ":" + lineNo + ": not a dispatcher log header: " + e.getMessage());
+                    damage.problem(lineNo, "not a dispatcher log header: " + e.getMessage());
                     failed = true;
                     return false;
                 }
@@ -140,26 +138,9 @@ public final class LogReader {
             try {
                 entry = parseLine(lineNo, text);
             } catch (XMLStreamException | IllegalArgumentException e) {
-                if (!newline) {
-                    truncated = Optional.of(name + ":" + lineNo + ": truncated last line (" + text.length()
-                            + " characters) skipped");
-                    return false;
-                }
-                if (pendingBad != null) {
-                    problems.add(name + ":" + pendingBadLine + ": unreadable line: " + pendingBad);
-                }
-                pendingBad = e.getMessage();
-                pendingBadLine = lineNo;
-                return true;
+                return damage.unreadable(lineNo, text.length(), newline, e.getMessage());
             }
-            if (pendingBad != null) {
-                if (entry.element().equals("reopened")) {
-                    truncated = Optional.of(name + ":" + pendingBadLine + ": line cut short by a crash skipped");
-                } else {
-                    problems.add(name + ":" + pendingBadLine + ": unreadable line: " + pendingBad);
-                }
-                pendingBad = null;
-            }
+            damage.readable(entry.element().equals("reopened"));
             entries++;
             consumer.accept(entry);
             return true;
@@ -167,15 +148,14 @@ public final class LogReader {
 
         Result finish() {
             if (failed) {
-                return new Result(Map.of(), 0, problems, Optional.empty());
+                return new Result(Map.of(), 0, damage.problems(), Optional.empty());
             }
-            if (pendingBad != null) {
-                problems.add(name + ":" + pendingBadLine + ": unreadable line: " + pendingBad);
-            }
+            damage.finish();
+            List<String> problems = new ArrayList<>(damage.problems());
             if (first) {
                 problems.add(name + ": empty file, no log header");
             }
-            return new Result(header, entries, problems, truncated);
+            return new Result(header, entries, problems, damage.truncated());
         }
     }
 

@@ -17,6 +17,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 import javax.xml.stream.XMLStreamException;
+import org.robograph.dispatch.log.LogDamage;
 import org.robograph.dispatch.log.LogLines;
 import org.robograph.dispatch.log.LogReader;
 
@@ -353,6 +354,7 @@ public final class LogIndex implements Closeable {
         final LogLines lines;
         final Map<String, Integer> hashByName = new HashMap<>();
         final Map<Integer, Track> trackById = new HashMap<>();
+        final LogDamage damage;
         String lastNet;
         int lastNetHash = NO_NET;
         boolean hasLine;
@@ -360,10 +362,19 @@ public final class LogIndex implements Closeable {
         double time;
         double lastTime;
         EventKind kind;
+        boolean done;
 
         Cursor(int file, LogLines lines) {
             this.file = file;
             this.lines = lines;
+            this.damage = new LogDamage(files.get(file).toString());
+        }
+
+        /** At the end of its file: what was damaged joins the index's lists. */
+        void report() {
+            damage.finish();
+            problems.addAll(damage.problems());
+            damage.truncated().ifPresent(truncated::add);
         }
 
         void header() throws IOException {
@@ -380,21 +391,23 @@ public final class LogIndex implements Closeable {
 
         void advance() throws IOException {
             hasLine = false;
+            if (done) {
+                return;
+            }
             while (lines.next()) {
                 if (lines.blank()) {
                     continue;
                 }
-                String where = files.get(file) + ":" + lines.number();
                 if (!lines.looksComplete()) {
-                    if (!lines.newline()) {
-                        truncated.add(where + ": truncated last line (" + lines.text().length() + " characters) skipped");
-                    } else {
-                        problems.add(where + ": unreadable line skipped");
+                    if (!damage.unreadable(lines.number(), lines.text().length(), lines.newline(),
+                            "not one element")) {
+                        break;
                     }
                     continue;
                 }
+                damage.readable(lines.isElement("reopened"));
                 if (lines.isElement("net")) {
-                    net(where);
+                    net();
                     continue;
                 }
                 kind = EventKind.of(lines);
@@ -415,14 +428,16 @@ public final class LogIndex implements Closeable {
                 hasLine = true;
                 return;
             }
+            done = true;
+            report();
         }
 
-        private void net(String where) {
+        private void net() {
             LogReader.Entry l;
             try {
                 l = LogReader.parseLine(lines.number(), lines.text());
             } catch (XMLStreamException | IllegalArgumentException e) {
-                problems.add(where + ": unreadable net line skipped");
+                damage.problem(lines.number(), "unreadable net line skipped: " + e.getMessage());
                 return;
             }
             String h = l.attr("hash").orElse("");

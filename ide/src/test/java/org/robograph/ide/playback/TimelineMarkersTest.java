@@ -61,4 +61,14 @@ class TimelineMarkersTest {
         assertThat(vm.positionProperty().get()).isEqualTo(1);
         assertThat(vm.previousMarker()).isFalse();
     }
+
+    @Test
+    void damagedLinesFollowTheReadersRules() throws Exception {
+        PlaybackViewModel vm = open(status(1, "started", "a") + "<status wall=\"w\" seq=\"2\n" + "garbage\n"
+                + "<reopened wall=\"w\"/>\n" + status(3, "fired", "a") + "<status time=\"4");
+        assertThat(vm.eventCount()).isEqualTo(3); // started, reopened, fired
+        assertThat(vm.index().orElseThrow().truncated()).hasSize(1).allSatisfy(t -> assertThat(t).contains(":7: truncated last line"));
+        assertThat(vm.index().orElseThrow().problems()).singleElement().satisfies(p -> assertThat(p).contains(":3: unreadable line"));
+        assertThat(vm.statusProperty().get()).contains("1 unreadable lines skipped");
+    }
 }
