@@ -108,11 +108,13 @@ class MonitorUiTest {
         return WaitForAsyncUtils.asyncFx(read).get(5, TimeUnit.SECONDS);
     }
 
-    private static void until(String what, Callable<Boolean> condition) throws Exception {
+    /** Waits (with a deadline generous for a loaded 2-core box) and names what the monitor showed if in vain. */
+    private void until(String what, Callable<Boolean> condition) throws Exception {
         try {
-            WaitForAsyncUtils.waitFor(20, TimeUnit.SECONDS, () -> fx(condition));
+            WaitForAsyncUtils.waitFor(45, TimeUnit.SECONDS, () -> fx(condition));
         } catch (java.util.concurrent.TimeoutException e) {
-            throw new AssertionError("timed out waiting for " + what, e);
+            String shown = fx(() -> main.monitor().instances().toString() + " / " + main.monitor().statusProperty().get());
+            throw new AssertionError("timed out waiting for " + what + "; the monitor had: " + shown, e);
         }
     }
 
