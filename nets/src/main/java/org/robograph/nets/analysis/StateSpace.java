@@ -135,7 +135,9 @@ final class StateSpace {
         // one block's successors: room for BLOCK states of a typical net, and always for one state's worst case
         long worst = (long) Math.max(1, tc);
         long capacity = Math.max(worst, BLOCK_SUCCESSORS);
-        long bufferBytes = capacity * (8L * words + 24) + (BLOCK + 1) * 4L;
+        // per successor: its words, transition, hash, first occurrence, target, index if unique, and up to
+        // four local-table ints
+        long bufferBytes = capacity * (8L * words + 36) + (BLOCK + 1) * 4L;
         if (!fits(bufferBytes) || capacity * words > Integer.MAX_VALUE - 8) {
             stop(0, "max-memory is too small for the successor buffer");
             return;
@@ -151,6 +153,7 @@ final class StateSpace {
         // within a block, successors met before (siblings share many): the first occurrence, and its state
         int[] firstSeen = new int[(int) capacity];
         int[] succTarget = new int[(int) capacity];
+        int[] uniqueAt = new int[(int) capacity];
         int[] local = new int[Integer.highestOneBit((int) capacity * 2 - 1) * 2];
         int[] first = new int[BLOCK + 1];
         long[] cur = new long[words];
@@ -183,11 +186,11 @@ final class StateSpace {
                 used += k;
             }
             first[n] = used;
-            // 2. hash them, find repeats within the block in a small local table, and touch the home slots of
-            // the others in the big one: those cache misses overlap instead of coming one after the other
-            int mask = slotMask;
-            long[] tab = table;
+            // 2. hash them and find repeats within the block in a small local table (siblings share many
+            // successors); then touch the home slots of the others in the big table in a loop without
+            // branches, so that their cache and TLB misses overlap instead of coming one after the other
             int localMask = Integer.highestOneBit(Math.max(1, used) * 2 - 1) * 2 - 1;
+            int unique = 0;
             for (int i = 0; i < used; i++) {
                 int h = hash(succ, i * words, words);
                 succH[i] = h;
@@ -197,9 +200,7 @@ final class StateSpace {
                     if (j < 0) {
                         local[ls] = i + 1;
                         firstSeen[i] = i;
-                        int at = (h & mask) * stride;
-                        // the home slot's line and the next one: a slot may straddle two, and probing goes on
-                        sink += tab[at] + tab[Math.min(at + 8, tab.length - 1)];
+                        uniqueAt[unique++] = i;
                         break;
                     }
                     if (succH[j] == h && sameSuccessor(succ, i, j)) {
@@ -210,6 +211,14 @@ final class StateSpace {
                 }
             }
             java.util.Arrays.fill(local, 0, localMask + 1, 0);
+            int mask = slotMask;
+            long[] tab = table;
+            int last = tab.length - 1;
+            for (int q = 0; q < unique; q++) {
+                int at = (succH[uniqueAt[q]] & mask) * stride;
+                // the home slot's line and the next one: a slot may straddle two, and probing goes on
+                sink += tab[at] + tab[Math.min(at + 8, last)];
+            }
             // 3. look each one up (now in cache) and insert the new ones, in order: numbering is BFS order
             for (int j = 0; j < n; j++, s++) {
                 setEdgeStart(s, e);
