@@ -2,7 +2,6 @@ package org.robograph.agent.nav;
 
 import java.util.ArrayDeque;
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.Collections;
 import java.util.List;
 import java.util.Optional;
@@ -89,23 +88,40 @@ public final class AStarPlanner {
         return spare >= COMFORT ? 0 : WALL_COST * (COMFORT - spare) / COMFORT;
     }
 
-    private List<int[]> search(int[] start, int[] goal) {
+    /**
+     * Search state kept between plans: on a 200 m map a plan would otherwise allocate 5 MB of arrays (G1
+     * puts them straight into the old generation), and fifty navigators planning every few seconds made
+     * most of a fleet's garbage and its longest GC pauses. A cell's entries count only when its stamp is
+     * the current search's.
+     */
+    private double[] g = new double[0];
+    private int[] parent = new int[0];
+    private int[] seen = new int[0];
+    private int[] done = new int[0];
+    private int run;
+
+    private synchronized List<int[]> search(int[] start, int[] goal) {
         int cols = grid.cols();
         int n = cols * grid.rows();
-        double[] g = new double[n];
-        Arrays.fill(g, Double.POSITIVE_INFINITY);
-        int[] parent = new int[n];
-        boolean[] closed = new boolean[n];
+        if (g.length != n || run == Integer.MAX_VALUE) {
+            g = new double[n];
+            parent = new int[n];
+            seen = new int[n];
+            done = new int[n];
+            run = 0;
+        }
+        int id = ++run;
         int s = start[1] * cols + start[0];
         int t = goal[1] * cols + goal[0];
         g[s] = 0;
+        seen[s] = id;
         parent[s] = -1;
         PriorityQueue<double[]> open = new PriorityQueue<>((a, b) -> Double.compare(a[0], b[0]));
         open.add(new double[] {h(start[0], start[1], goal), s});
         int[][] moves = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
         while (!open.isEmpty()) {
             int cur = (int) open.poll()[1];
-            if (closed[cur]) {
+            if (done[cur] == id) {
                 continue;
             }
             if (cur == t) {
@@ -116,7 +132,7 @@ public final class AStarPlanner {
                 Collections.reverse(cells);
                 return cells;
             }
-            closed[cur] = true;
+            done[cur] = id;
             int cc = cur % cols;
             int cr = cur / cols;
             for (int[] m : moves) {
@@ -132,8 +148,9 @@ public final class AStarPlanner {
                 int next = nr * cols + nc;
                 double step = (diagonal ? Math.sqrt(2) : 1) * (1 + cellCost(nc, nr));
                 double cost = g[cur] + step;
-                if (cost < g[next]) {
+                if (seen[next] != id || cost < g[next]) {
                     g[next] = cost;
+                    seen[next] = id;
                     parent[next] = cur;
                     open.add(new double[] {cost + h(nc, nr, goal), next});
                 }

@@ -15,7 +15,8 @@ import picocli.CommandLine.Option;
  * robots with their agents and dispatchers (each running a PATROL sent by the fleet's surveillance net) and
  * {@code fleet/dispatch}, in this process with an embedded broker (see {@link FleetRun}). Prints CPU use,
  * the message rate through the broker and how late the simulation clock's steps run; the goal is real
- * time held with every step less than 50 ms late.
+ * time held with every step less than 50 ms late. It also prints the GC's collections and time in the
+ * measured window: on the 2-core machine the latest steps are those that wait for a GC pause.
  */
 @Command(name = "fleet", mixinStandardHelpOptions = true,
         description = "N simulated robots with agents and dispatchers plus the fleet dispatcher in one process: CPU, broker messages/s, simulation clock lag.")
@@ -68,6 +69,8 @@ public final class FleetBench implements Callable<Integer> {
         out.printf(Locale.ROOT, "  sim clock    %.2fx achieved; step lateness p50 %.2f ms, p99 %.2f ms, max %.2f ms over %d steps; slipped %.2f s (%.2f s waiting for the bus)%n",
                 r.achievedSpeed(), r.lagP50Micros() / 1000.0, r.lagP99Micros() / 1000.0, r.lagMaxMicros() / 1000.0, r.steps(),
                 r.slippedSeconds(), r.busWaitSeconds());
+        out.printf(Locale.ROOT, "  GC           %d collections, %.2f s (%s)%n",
+                r.gcCount(), r.gcSeconds(), r.gc());
         out.printf(Locale.ROOT, "  patrols      %d of %d robots reached patrol points; %d points reached while measuring%n",
                 r.robotsPatrolling(), r.robots(), r.pointsReached());
         out.println("  CPU s by thread:");

@@ -65,7 +65,7 @@ public final class FleetRun {
                          long lagMaxMicros, long lagP99Micros, long lagP50Micros, long steps, double slippedSeconds,
                          double busWaitSeconds,
                          int robotsPatrolling, long pointsReached, long drops, long slowConsumers,
-                         double loadAverage, Map<String, Double> cpuByThread) {
+                         double loadAverage, long gcCount, double gcSeconds, String gc, Map<String, Double> cpuByThread) {
 
         /** Cores used: process CPU seconds per wall second. */
         public double cpuCores() {
@@ -119,6 +119,9 @@ public final class FleetRun {
             m.put("brokerDrops", drops);
             m.put("brokerSlowConsumers", slowConsumers);
             m.put("loadAverage", round(loadAverage));
+            m.put("gc", gc);
+            m.put("gcCollections", gcCount);
+            m.put("gcSeconds", round(gcSeconds));
             Map<String, Double> cpu = new LinkedHashMap<>();
             cpuByThread.forEach((k, v) -> cpu.put(k, round(v)));
             m.put("cpuSecondsByThread", cpu);
@@ -192,6 +195,7 @@ public final class FleetRun {
             ThreadMXBean threads = ManagementFactory.getThreadMXBean();
             Map<Long, Long> threadCpu0 = threadCpu(threads);
             long cpu0 = os.getProcessCpuTime();
+            long[] gc0 = gcTotals();
             Map<String, Object> m0 = broker.metrics().snapshot();
             double sim0 = sim.time();
             double slipped0 = sim.clock().slipped().toNanos() / 1e9;
@@ -206,6 +210,7 @@ public final class FleetRun {
             long w1 = System.nanoTime();
             Histogram lag = lateness.getIntervalHistogram();
             long cpu1 = os.getProcessCpuTime();
+            long[] gc1 = gcTotals();
             Map<String, Object> m1 = broker.metrics().snapshot();
             double sim1 = sim.time();
             Map<String, Double> byThread = cpuByThreadGroup(threads, threadCpu0);
@@ -217,7 +222,8 @@ public final class FleetRun {
                     os.getAvailableProcessors(), threadCount, delta(m0, m1, "msgsIn"), delta(m0, m1, "msgsOut"),
                     lag.getMaxValue(), lag.getValueAtPercentile(99), lag.getValueAtPercentile(50), steps.get() - steps0,
                     sim.clock().slipped().toNanos() / 1e9 - slipped0, sim.busWait().toNanos() / 1e9 - busWait0, counter.robotsReached(), counter.reached() - reached0,
-                    delta(m0, m1, "drops"), delta(m0, m1, "slowConsumers"), os.getSystemLoadAverage(), byThread);
+                    delta(m0, m1, "drops"), delta(m0, m1, "slowConsumers"), os.getSystemLoadAverage(), gc1[0] - gc0[0],
+                    (gc1[1] - gc0[1]) / 1000.0, gcNames(), byThread);
         } finally {
             starter.shutdownNow();
             for (AutoCloseable c : open) {
@@ -248,6 +254,22 @@ public final class FleetRun {
             }
             TimeUnit.MILLISECONDS.sleep(Math.max(1, Math.min(200, (end - System.nanoTime()) / 1_000_000)));
         }
+    }
+
+    /** Collections and milliseconds spent collecting (pauses, for G1; cycles, for ZGC), summed over the collectors. */
+    private static long[] gcTotals() {
+        long n = 0;
+        long ms = 0;
+        for (java.lang.management.GarbageCollectorMXBean b : ManagementFactory.getGarbageCollectorMXBeans()) {
+            n += Math.max(0, b.getCollectionCount());
+            ms += Math.max(0, b.getCollectionTime());
+        }
+        return new long[] {n, ms};
+    }
+
+    private static String gcNames() {
+        return String.join(", ", ManagementFactory.getGarbageCollectorMXBeans().stream()
+                .map(java.lang.management.GarbageCollectorMXBean::getName).toList());
     }
 
     private static long delta(Map<String, Object> a, Map<String, Object> b, String key) {
