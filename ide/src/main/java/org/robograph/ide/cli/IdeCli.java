@@ -29,7 +29,7 @@ public final class IdeCli implements Callable<Integer> {
     Path file;
 
     @Option(names = "--monitor", paramLabel = "HOST:PORT", description = "monitor the dispatchers on this broker "
-            + "(connects as ide/monitor; token from ROBOGRAPH_TOKEN)")
+            + "(as the remembered name, default ide/monitor; token from ROBOGRAPH_TOKEN, else the remembered one)")
     String monitor;
 
     @Option(names = "--play", paramLabel = "LOG", arity = "1..*", description = "play these *.log.xml (merged on "
