@@ -89,28 +89,41 @@ public final class AStarPlanner {
     }
 
     /**
-     * Search state kept between plans: on a 200 m map a plan would otherwise allocate 5 MB of arrays (G1
-     * puts them straight into the old generation), and fifty navigators planning every few seconds made
-     * most of a fleet's garbage and its longest GC pauses. A cell's entries count only when its stamp is
-     * the current search's.
+     * Search state kept between plans, per thread (the agents' few workers): on a 200 m map a plan would
+     * otherwise allocate 5 MB of arrays (G1 puts them straight into the old generation), and fifty
+     * navigators planning every few seconds made most of a fleet's garbage and its longest GC pauses. A
+     * cell's entries count only when its stamp is the current search's.
      */
-    private double[] g = new double[0];
-    private int[] parent = new int[0];
-    private int[] seen = new int[0];
-    private int[] done = new int[0];
-    private int run;
+    private static final class Scratch {
+        double[] g = new double[0];
+        int[] parent = new int[0];
+        int[] seen = new int[0];
+        int[] done = new int[0];
+        int run;
 
-    private synchronized List<int[]> search(int[] start, int[] goal) {
+        void ensure(int n) {
+            if (g.length < n || run == Integer.MAX_VALUE) {
+                g = new double[n];
+                parent = new int[n];
+                seen = new int[n];
+                done = new int[n];
+                run = 0;
+            }
+        }
+    }
+
+    private static final ThreadLocal<Scratch> SCRATCH = ThreadLocal.withInitial(Scratch::new);
+
+    private List<int[]> search(int[] start, int[] goal) {
         int cols = grid.cols();
         int n = cols * grid.rows();
-        if (g.length != n || run == Integer.MAX_VALUE) {
-            g = new double[n];
-            parent = new int[n];
-            seen = new int[n];
-            done = new int[n];
-            run = 0;
-        }
-        int id = ++run;
+        Scratch w = SCRATCH.get();
+        w.ensure(n);
+        double[] g = w.g;
+        int[] parent = w.parent;
+        int[] seen = w.seen;
+        int[] done = w.done;
+        int id = ++w.run;
         int s = start[1] * cols + start[0];
         int t = goal[1] * cols + goal[0];
         g[s] = 0;
