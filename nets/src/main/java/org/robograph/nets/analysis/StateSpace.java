@@ -9,7 +9,7 @@ import java.util.function.BooleanSupplier;
  * reusable buffer, repeats within the block are found in a small local table, and the home slots of the
  * others are touched in one tight loop before any is looked up, so their cache and TLB misses overlap.
  * States are numbered in discovery order; a paged {@code long[]} arena gives the marking of state {@code i}
- * (at offset {@code (i mod PAGE) * words} of page {@code i / PAGE}), read sequentially as the queue
+ * (at offset {@code (i mod P) * words} of page {@code i / P}, pages of at most 256 KiB), read sequentially as the queue
  * advances: the BFS queue is the numbering itself. Per state a parent pointer and parent transition
  * ({@code int} arrays; shortest firing sequences); successor lists in compressed-row form. No object per
  * state; growth adds pages instead of copying. Bounded by {@link Limits} and a cancel test: when one stops it
@@ -22,10 +22,10 @@ final class StateSpace {
     static final int CANCEL_CHECK_INTERVAL = 4096;
 
     private static final int NONE = -1;
-    private static final int PAGE_BITS = 16;
-    private static final int PAGE = 1 << PAGE_BITS;
-    private static final int PAGE_MASK = PAGE - 1;
-    private static final int EDGE_PAGE_BITS = 18;
+    // pages of at most 256 KiB: below half of G1's smallest region, so not "humongous" objects, each of which
+    // would take whole regions (a 1 MiB array plus its header takes two 1 MiB regions, or a 2 MiB one)
+    private static final int PAGE_BYTES_BITS = 18;
+    private static final int EDGE_PAGE_BITS = PAGE_BYTES_BITS - 2;
     private static final int EDGE_PAGE = 1 << EDGE_PAGE_BITS;
     private static final int EDGE_PAGE_MASK = EDGE_PAGE - 1;
     private static final long MAX_EDGES = Integer.MAX_VALUE - 1;
@@ -37,6 +37,10 @@ final class StateSpace {
 
     private final Semantics semantics;
     private final int words;
+    // states per page of the arena and the per-state arrays: 2^pageBits, at most 256 KiB of arena
+    private final int pageBits;
+    private final int pageSize;
+    private final int pageMask;
     private final long memoryBudget;
     private final long maxStates;
     private final BooleanSupplier cancel;
@@ -58,6 +62,7 @@ final class StateSpace {
     private long edgeCount;
 
     private long bytes;
+    private long peakBytes;
     private int expanded;
     private boolean complete;
     private String stopReason = "";
@@ -71,6 +76,9 @@ final class StateSpace {
         this.semantics = semantics;
         this.words = semantics.words();
         this.stride = words + 1;
+        this.pageBits = Math.max(4, PAGE_BYTES_BITS - 3 - (32 - Integer.numberOfLeadingZeros(Math.max(1, words) - 1)));
+        this.pageSize = 1 << pageBits;
+        this.pageMask = pageSize - 1;
         this.maxStates = Math.min(limits.maxStates(), Integer.MAX_VALUE - 1);
         this.memoryBudget = Math.min(limits.maxMemory(), available(limits.maxMemory()));
         this.cancel = cancel;
@@ -110,6 +118,12 @@ final class StateSpace {
         }
         s.nanos = System.nanoTime() - start;
         s.cpuNanos = cpuStart < 0 ? s.nanos : threadCpuNanos() - cpuStart;
+        // the hash table is only for finding states; the passes after exploration get its memory
+        s.peakBytes = s.bytes;
+        if (s.table != null) {
+            s.bytes -= s.table.length * 8L;
+            s.table = null;
+        }
         return s;
     }
 
@@ -258,7 +272,7 @@ final class StateSpace {
                     edgeTransition[page][at] = succT[i];
                     e++;
                 }
-                if (s + 1 >= (long) statePages << PAGE_BITS && !addStatePage()) {
+                if (s + 1 >= (long) statePages << pageBits && !addStatePage()) {
                     stop(s, "max-memory reached after " + count + " states");
                     return;
                 }
@@ -285,7 +299,7 @@ final class StateSpace {
     }
 
     private void setEdgeStart(int s, long e) {
-        edgeStart[s >>> PAGE_BITS][s & PAGE_MASK] = (int) e;
+        edgeStart[s >>> pageBits][s & pageMask] = (int) e;
     }
 
     private boolean fits(long extra) {
@@ -293,7 +307,7 @@ final class StateSpace {
     }
 
     private boolean addStatePage() {
-        long pageBytes = (long) PAGE * (8L * words + 12);
+        long pageBytes = (long) pageSize * (8L * words + 12);
         if (!fits(pageBytes)) {
             return false;
         }
@@ -304,10 +318,10 @@ final class StateSpace {
             parentTransition = java.util.Arrays.copyOf(parentTransition, n);
             edgeStart = java.util.Arrays.copyOf(edgeStart, n);
         }
-        arena[statePages] = new long[PAGE * words];
-        parent[statePages] = new int[PAGE];
-        parentTransition[statePages] = new int[PAGE];
-        edgeStart[statePages] = new int[PAGE];
+        arena[statePages] = new long[pageSize * words];
+        parent[statePages] = new int[pageSize];
+        parentTransition[statePages] = new int[pageSize];
+        edgeStart[statePages] = new int[pageSize];
         statePages++;
         bytes += pageBytes;
         return true;
@@ -339,7 +353,7 @@ final class StateSpace {
     }
 
     private boolean ensureStateCapacity() {
-        if (count >= (long) statePages << PAGE_BITS && !addStatePage()) {
+        if (count >= (long) statePages << pageBits && !addStatePage()) {
             return false;
         }
         // load factor at most 0.7; growing needs the old and the new table at once
@@ -431,8 +445,8 @@ final class StateSpace {
 
     private int insert(long[] m, int off, int from, int transition, int h, int slot) {
         int idx = count++;
-        int page = idx >>> PAGE_BITS;
-        int at = idx & PAGE_MASK;
+        int page = idx >>> pageBits;
+        int at = idx & pageMask;
         System.arraycopy(m, off, arena[page], at * words, words);
         parent[page][at] = from;
         parentTransition[page][at] = transition;
@@ -477,8 +491,9 @@ final class StateSpace {
         return cpuNanos;
     }
 
+    /** Most bytes the exploration held (the hash table included, which is released once it ends). */
     long memoryBytes() {
-        return bytes;
+        return peakBytes;
     }
 
     /** The state whose successor overflowed a P/T counter, or -1. */
@@ -487,11 +502,11 @@ final class StateSpace {
     }
 
     void marking(int state, long[] out) {
-        System.arraycopy(arena[state >>> PAGE_BITS], (state & PAGE_MASK) * words, out, 0, words);
+        System.arraycopy(arena[state >>> pageBits], (state & pageMask) * words, out, 0, words);
     }
 
     int edgeBegin(int state) {
-        return edgeStart[state >>> PAGE_BITS][state & PAGE_MASK];
+        return edgeStart[state >>> pageBits][state & pageMask];
     }
 
     int edgeEnd(int state) {
@@ -507,7 +522,7 @@ final class StateSpace {
     }
 
     private int parentOf(int s) {
-        return parent[s >>> PAGE_BITS][s & PAGE_MASK];
+        return parent[s >>> pageBits][s & pageMask];
     }
 
     /** The shortest firing sequence (transition indexes) from the initial marking to {@code state}. */
@@ -518,7 +533,7 @@ final class StateSpace {
         }
         int[] path = new int[n];
         for (int s = state; parentOf(s) != NONE; s = parentOf(s)) {
-            path[--n] = parentTransition[s >>> PAGE_BITS][s & PAGE_MASK];
+            path[--n] = parentTransition[s >>> pageBits][s & pageMask];
         }
         return path;
     }
