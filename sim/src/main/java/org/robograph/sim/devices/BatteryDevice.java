@@ -19,8 +19,8 @@ public final class BatteryDevice extends SimDevice {
     public static final double DRIVE_DRAIN = 100.0 / (3 * 3600);
     public static final double CHARGE_RATE = 100.0 / 3600;
 
-    private final SimWorld world;
     private final SimRobot robot;
+    private final java.util.List<NamedPoint> docks;
     private final Every report;
     private double percent;
     private boolean charging;
@@ -28,8 +28,8 @@ public final class BatteryDevice extends SimDevice {
 
     public BatteryDevice(CanBus bus, SimWorld world, SimRobot robot, double initialPercent, double now) {
         super(DeviceNode.BATTERY, bus, now);
-        this.world = world;
         this.robot = robot;
+        this.docks = world.world().points(NamedPoint.Kind.DOCK);
         this.percent = initialPercent;
         this.report = new Every(1.0, now);
     }
@@ -57,7 +57,7 @@ public final class BatteryDevice extends SimDevice {
     }
 
     private boolean atDock() {
-        for (NamedPoint p : world.world().points(NamedPoint.Kind.DOCK)) {
+        for (NamedPoint p : docks) {
             if (p.position().distanceTo(robot.position()) <= DOCK_RADIUS) {
                 return true;
             }

@@ -35,8 +35,10 @@ public final class ReceiveQueue {
     }
 
     public boolean accepts(CanFrame frame) {
-        for (CanFilter f : filters) {
-            if (f.matches(frame)) {
+        List<CanFilter> fs = filters;
+        // indexed: every frame passes every node's filters, and an iterator per call is most of a bus's garbage
+        for (int i = 0; i < fs.size(); i++) {
+            if (fs.get(i).matches(frame)) {
                 return true;
             }
         }
