@@ -237,10 +237,12 @@ class WebMonitorSystemTest {
         web.close();
         broker.close();
         waiting().until(ExpectedConditions.textToBe(By.id("conn"), "reconnecting…"));
-        // a task that starts while the broker is down: the page can only learn of it by re-syncing
+        // a task that starts while the broker is down: the page can only learn of it by re-syncing; a patrol,
+        // so that it is still running however long the page takes (a GO_POINT could end first)
         var dispatcher = system.agent().dispatcher();
-        dispatcher.execute(() -> dispatcher.request("ops/olga", java.util.Map.of("net", "GO_POINT", "id", "outage",
-                "args", java.util.Map.of("x", 6.0, "y", 6.0))));
+        dispatcher.execute(() -> dispatcher.request("ops/olga", java.util.Map.of("net", "PATROL", "id", "outage",
+                "args", java.util.Map.of("points", java.util.List.of(java.util.Map.of("x", 6.0, "y", 6.0),
+                        java.util.Map.of("x", 4.0, "y", 6.0))))));
         broker = BrokerServer.start(brokerConfig);
         web = WebGateway.start(broker, webConfig);
         awaitConnected();
