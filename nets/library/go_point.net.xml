@@ -17,7 +17,10 @@
       </publish>
     </place>
     <place id="go" name="Go" x="80" y="160">
-      <publish type="follow_path"/>
+      <publish type="follow_path">
+        <field name="x">params.x</field>
+        <field name="y">params.y</field>
+      </publish>
     </place>
     <place id="end" name="END" final="true" x="80" y="280"/>
   </places>

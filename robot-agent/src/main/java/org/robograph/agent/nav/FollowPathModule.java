@@ -32,6 +32,10 @@ public final class FollowPathModule extends RobotModule {
      * last command ({@link #predict}).
      */
     public static final double POSE_STALE = 1.0;
+    /** Goals closer than this (m) are the same goal. */
+    private static final double SAME_GOAL = 0.001;
+    /** A plan whose first point is farther than this (m) from the robot was made from somewhere else. */
+    private static final double PLAN_START_TOLERANCE = 0.3;
 
     private final RobotGeometry geometry;
     private final PathFollower.Tuning tuning;
@@ -44,6 +48,8 @@ public final class FollowPathModule extends RobotModule {
     private boolean exact;
     private Point requested;
     private RobotTime.Cancellable tick;
+    /** The goal of a {@code follow_path} waiting for its fresh plan, or null. */
+    private Point replanningFor;
 
     public FollowPathModule(ModuleContext context, RobotGeometry geometry, PathFollower.Tuning tuning) {
         super(context, "follow_path");
@@ -57,13 +63,13 @@ public final class FollowPathModule extends RobotModule {
                 "Body velocity for the base: forward m/s, turn rate rad/s (+ = left).");
         define("autonomous_stopped", Map.of("reached", "boolean", "reason", "string"), List.of("reached"), false,
                 "follow_path ended: reached the goal, or not and why (blocked, stop_robot, goal in obstacle, no plan).");
-        on("navigator_plan", m -> plan = Boolean.TRUE.equals(m.data().get("ok")) ? Optional.of(m.data()) : Optional.empty());
+        on("navigator_plan", this::onPlan);
         on("robot_pose", m -> {
             pose = new RobotPose(number(m.data(), "x", 0), number(m.data(), "y", 0), number(m.data(), "theta", 0));
             poseAt = Math.min(now(), number(m.data(), "t", now()));
         });
         on("sonar", this::onSonar);
-        on("follow_path", m -> begin());
+        on("follow_path", this::onFollowPath);
         on("stop_robot", m -> stop(false, "stop_robot"));
         tick = every(PERIOD, this::control);
     }
@@ -79,6 +85,47 @@ public final class FollowPathModule extends RobotModule {
             a[i] = 2 * Math.PI * i / r.length;
         }
         sonar = new PathFollower.Sonar(r, a, geometry.sonarMountRadius());
+    }
+
+    private void onPlan(Message m) {
+        plan = Boolean.TRUE.equals(m.data().get("ok")) ? Optional.of(m.data()) : Optional.empty();
+        if (replanningFor != null && goalOf(m.data()).filter(g -> g.distanceTo(replanningFor) < SAME_GOAL).isPresent()) {
+            replanningFor = null;
+            begin();
+        }
+    }
+
+    /**
+     * {@code follow_path{x, y}} names the goal it means. The latest plan serves only when it is for that
+     * goal and starts where the robot is; otherwise (a task resumed after a preemption drove the robot
+     * elsewhere, or another task planned since) the goal is planned again from here first.
+     */
+    private void onFollowPath(Message m) {
+        Optional<Point> goal = m.data().get("x") instanceof Number x && m.data().get("y") instanceof Number y
+                ? Optional.of(new Point(x.doubleValue(), y.doubleValue())) : Optional.empty();
+        if (goal.isPresent() && !planServes(goal.get())) {
+            replanningFor = goal.get();
+            publish("set_goal", Map.of("x", goal.get().x(), "y", goal.get().y()));
+            return;
+        }
+        begin();
+    }
+
+    private boolean planServes(Point goal) {
+        if (plan.isEmpty() || goalOf(plan.get()).filter(g -> g.distanceTo(goal) < SAME_GOAL).isEmpty()) {
+            return false;
+        }
+        if (pose == null || !(plan.get().get("path") instanceof List<?> pts) || pts.isEmpty()
+                || !(pts.get(0) instanceof List<?> first) || first.size() != 2
+                || !(first.get(0) instanceof Number x) || !(first.get(1) instanceof Number y)) {
+            return true;
+        }
+        return Math.hypot(x.doubleValue() - pose.x(), y.doubleValue() - pose.y()) <= PLAN_START_TOLERANCE;
+    }
+
+    private static Optional<Point> goalOf(Map<String, Object> planData) {
+        return planData.get("goal") instanceof Map<?, ?> g && g.get("x") instanceof Number x && g.get("y") instanceof Number y
+                ? Optional.of(new Point(x.doubleValue(), y.doubleValue())) : Optional.empty();
     }
 
     private void begin() {
@@ -153,6 +200,10 @@ public final class FollowPathModule extends RobotModule {
 
     private void stop(boolean reached, String reason) {
         command(PathFollower.Command.STOP);
+        if (replanningFor != null) {
+            replanningFor = null;
+            finish(reached, reason);
+        }
         if (follower != null) {
             follower = null;
             finish(reached, reason);

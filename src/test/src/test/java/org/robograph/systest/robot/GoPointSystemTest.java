@@ -38,6 +38,30 @@ class GoPointSystemTest {
     }
 
     @Test
+    void goPointResumedAfterAPreemptionPlansAgainAndReachesItsOwnGoal() throws Exception {
+        h = RobotHarness.start(new Pose(4, 6, 0));
+        var far = h.run("GO_POINT", "far", Map.of("x", 9.0, "y", 6.0), Map.of("mode", "serial", "priority", 0));
+        // far is in Go (following its path) once the robot has moved towards (9, 6)
+        long deadline = System.nanoTime() + 30_000_000_000L;
+        while (h.truePose().x() < 4.6) {
+            assertThat(System.nanoTime()).as("the robot did not start towards (9, 6)").isLessThan(deadline);
+            synchronized (this) {
+                wait(20);
+            }
+        }
+        // the urgent task drives the robot into room A; the first one is suspended meanwhile
+        Map<String, Object> urgent = h.run("GO_POINT", "urgent", Map.of("x", 2.5, "y", 9.0), Map.of("mode", "serial", "priority", 5))
+                .get(60, TimeUnit.SECONDS);
+        assertThat(urgent).containsEntry("result", "reached");
+        assertThat(far.isDone()).isFalse();
+        // resumed, it re-enters Go: its follow_path names (9, 6), the latest plan is urgent's, so it plans again
+        Map<String, Object> end = far.get(60, TimeUnit.SECONDS);
+        assertThat(end).containsEntry("status", "ok").containsEntry("result", "reached");
+        Pose p = h.truePose();
+        assertThat(Math.hypot(p.x() - 9.0, p.y() - 6.0)).as("true pose %s", p).isLessThan(0.3);
+    }
+
+    @Test
     void pointInsideAWallEndsNotReached() throws Exception {
         h = RobotHarness.start(new Pose(4, 6, 0));
         // (5, 9) lies on the wall between rooms A and B

@@ -88,8 +88,13 @@ final class RobotHarness implements AutoCloseable {
 
     /** Asks r1's dispatcher to run {@code net} as task {@code id}; the future completes with its End_Petri_Net. */
     CompletableFuture<Map<String, Object>> run(String net, String id, Map<String, Object> args) {
+        return run(net, id, args, Map.of());
+    }
+
+    /** As {@link #run(String, String, Map)}, with more request fields ({@code priority}, {@code mode}, ...). */
+    CompletableFuture<Map<String, Object>> run(String net, String id, Map<String, Object> args, Map<String, Object> more) {
         CompletableFuture<Map<String, Object>> end = ends.computeIfAbsent(id, k -> new CompletableFuture<>());
-        Map<String, Object> req = new LinkedHashMap<>();
+        Map<String, Object> req = new LinkedHashMap<>(more);
         req.put("net", net);
         req.put("id", id);
         req.put("args", args);
