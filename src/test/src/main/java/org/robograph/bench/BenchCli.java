@@ -27,6 +27,8 @@ public final class BenchCli implements Runnable {
     }
 
     public static void main(String[] args) {
+        // benchmarks print their own numbers: every component logs at WARN unless told otherwise
+        org.robograph.bench.broker.BrokerBench.quietLogs();
         System.exit(new CommandLine(new BenchCli()).execute(args));
     }
 }

@@ -277,7 +277,7 @@ public final class BrokerBench implements Callable<Integer> {
     }
 
     /** Client libraries log at WARN during the bench (the JIPC broker's logback file, on the class path). */
-    static void quietLogs() {
+    public static void quietLogs() {
         if (System.getProperty("logback.configurationFile") == null) {
             System.setProperty("jipc.log.level", "WARN");
             System.setProperty("logback.configurationFile", "jipc-broker-logback.xml");
