@@ -27,10 +27,18 @@ class NetsCliTest {
         return cli.execute(args);
     }
 
+    private static long libraryFiles() {
+        try (var files = java.nio.file.Files.list(java.nio.file.Path.of("library"))) {
+            return files.filter(f -> f.toString().endsWith(".net.xml")).count();
+        } catch (java.io.IOException e) {
+            throw new java.io.UncheckedIOException(e);
+        }
+    }
+
     @Test
     void validateAcceptsTheWholeLibrary() {
         assertThat(run("validate", "library")).isZero();
-        assertThat(out.toString()).contains("4 files valid");
+        assertThat(out.toString()).contains(libraryFiles() + " files valid");
         assertThat(err.toString()).isEmpty();
     }
 
@@ -40,7 +48,7 @@ class NetsCliTest {
 
         assertThat(run("validate", "library", file)).isEqualTo(1);
         assertThat(err.toString()).startsWith(file + ":12:5: arc 'a3' refers to unknown place 'gox'\n")
-                .contains("1 of 5 files invalid");
+                .contains("1 of " + (libraryFiles() + 1) + " files invalid");
     }
 
     @Test

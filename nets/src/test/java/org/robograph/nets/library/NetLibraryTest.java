@@ -30,7 +30,7 @@ class NetLibraryTest {
     @Test
     void builtInLibraryHasTheStandardTasks() {
         assertThat(NetLibrary.builtIn().names())
-                .containsExactly("GO_POINT", "GO_POINT_SIMPLE", "PATROL", "SHOW_POINT");
+                .containsExactly("DOCK", "GO_POINT", "GO_POINT_GOAL", "GO_POINT_SIMPLE", "GUIDED_TOUR", "INVESTIGATE", "PATROL", "SHOW_POINT", "TOUR");
     }
 
     @Test

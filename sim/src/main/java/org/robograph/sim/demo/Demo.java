@@ -271,12 +271,6 @@ public final class Demo {
             Files.writeString(nets.resolve(name + ".net.xml"), library.xml(name).orElseThrow());
         }
         Files.writeString(nets.resolve(fleetNet.name() + ".net.xml"), NetWriter.write(fleetNet));
-        for (String name : new String[] {"INVESTIGATE", "DOCK"}) {
-            Path f = nets.resolve(name + ".net.xml");
-            if (!Files.exists(f)) {
-                Files.writeString(f, NetWriter.write(FleetNets.find(name).orElseThrow()));
-            }
-        }
         return nets;
     }
 
