@@ -42,6 +42,11 @@ class ReconnectFaultTest {
             List<CompletableFuture<Integer>> acks = new ArrayList<>();
             for (int i = 0; i < total; i++) {
                 acks.add(pub.publishAcked("Count", Map.of("i", i)));
+                if (i == 499) {
+                    // a first batch acknowledged before any restart, so that the check below is never vacuous
+                    // however many of the re-sent messages find the subscriber not yet re-subscribed
+                    CompletableFuture.allOf(acks.toArray(CompletableFuture[]::new)).get(30, TimeUnit.SECONDS);
+                }
                 if (i == 1000 || i == 2000) {
                     broker.close();
                     broker = BrokerServer.start(Brokers.config().port(port).build());
