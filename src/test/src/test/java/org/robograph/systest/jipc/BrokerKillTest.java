@@ -47,6 +47,11 @@ class BrokerKillTest {
             List<CompletableFuture<Integer>> acks = new ArrayList<>();
             for (int i = 0; i < total; i++) {
                 acks.add(pub.publishAcked("Count", Map.of("i", i)));
+                if (i == 999) {
+                    // the first thousand acknowledged before any kill, so that the check below is never vacuous
+                    // however many of the re-sent messages find the subscriber not yet re-subscribed
+                    CompletableFuture.allOf(acks.toArray(CompletableFuture[]::new)).get(DEADLINE.toSeconds(), TimeUnit.SECONDS);
+                }
                 if (i == 1000 || i == 2000) {
                     broker.destroyForcibly();
                     assertThat(broker.waitFor(DEADLINE.toSeconds(), TimeUnit.SECONDS)).as("broker killed").isTrue();
@@ -60,7 +65,7 @@ class BrokerKillTest {
                     mustArrive.add(i);
                 }
             }
-            assertThat(mustArrive.size()).as("acknowledged as delivered").isGreaterThan(total / 2);
+            assertThat(mustArrive.size()).as("acknowledged as delivered").isGreaterThanOrEqualTo(1000);
             long until = System.nanoTime() + DEADLINE.toNanos();
             while (!mustArrive.stream().allMatch(handled::containsKey) && System.nanoTime() < until) {
                 LockSupport.parkNanos(5_000_000);
