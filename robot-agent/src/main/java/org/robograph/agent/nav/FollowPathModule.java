@@ -1,5 +1,7 @@
 package org.robograph.agent.nav;
 
+import static org.robograph.agent.app.WireNumbers.fine;
+
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.Arrays;
@@ -8,7 +10,6 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
 import org.robograph.agent.app.ModuleContext;
-import static org.robograph.agent.app.WireNumbers.fine;
 import org.robograph.agent.app.RobotModule;
 import org.robograph.agent.app.RobotTime;
 import org.robograph.agent.hw.RobotGeometry;

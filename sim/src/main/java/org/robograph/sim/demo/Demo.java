@@ -37,6 +37,7 @@ import org.robograph.sim.run.Simulation;
 import org.robograph.sim.run.SimulatorSupportProvider;
 import org.robograph.sim.run.WorldMaps;
 import org.robograph.sim.world.SimClock;
+import org.robograph.sim.world.StartableWall;
 
 /**
  * One run of the demo: the broker on loopback with a generated ACL, the web gateway, one simulation with N

@@ -3,8 +3,6 @@ package org.robograph.sim.demo;
 import java.time.Clock;
 import java.time.Duration;
 import java.time.Instant;
-import java.time.ZoneId;
-import java.time.ZoneOffset;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Executors;
@@ -80,22 +78,7 @@ public final class SharedTime implements RobotTime {
 
     @Override
     public Clock clock() {
-        return new Clock() {
-            @Override
-            public ZoneId getZone() {
-                return ZoneOffset.UTC;
-            }
-
-            @Override
-            public Clock withZone(ZoneId zone) {
-                return this;
-            }
-
-            @Override
-            public Instant instant() {
-                return epoch.plusNanos((long) (elapsed() * 1e9));
-            }
-        };
+        return SimClock.reading(() -> epoch.plusNanos((long) (elapsed() * 1e9)));
     }
 
     @Override

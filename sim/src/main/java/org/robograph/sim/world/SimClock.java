@@ -165,6 +165,11 @@ public final class SimClock {
 
     /** A {@link java.time.Clock} that reads this simulated time. */
     public Clock asClock() {
+        return reading(this::now);
+    }
+
+    /** A {@link java.time.Clock} (UTC) whose instant is whatever {@code now} says: a simulated time source. */
+    public static Clock reading(java.util.function.Supplier<Instant> now) {
         return new Clock() {
             @Override
             public ZoneId getZone() {
@@ -178,7 +183,7 @@ public final class SimClock {
 
             @Override
             public Instant instant() {
-                return now();
+                return now.get();
             }
         };
     }

@@ -38,6 +38,7 @@ import org.robograph.sim.kinematics.Pose;
 import org.robograph.sim.run.Simulation;
 import org.robograph.sim.run.WorldMaps;
 import org.robograph.sim.world.SimClock;
+import org.robograph.sim.world.StartableWall;
 
 /**
  * One fleet benchmark run in this process: an embedded broker on loopback, one simulation with N robots
@@ -150,7 +151,7 @@ public final class FleetRun {
             open.add(broker);
             String host = "127.0.0.1";
             int port = broker.port();
-            BenchWall wall = new BenchWall();
+            StartableWall wall = new StartableWall();
             Simulation sim = new Simulation(scenario.world(), SimClock.paced(Simulation.epoch(), o.speed(), wall));
             open.add(0, sim);
             for (String r : scenario.robots()) {
@@ -303,26 +304,6 @@ public final class FleetRun {
         groups.entrySet().stream().sorted(Map.Entry.<String, Double>comparingByValue(Comparator.reverseOrder())).limit(12)
                 .forEach(e -> top.put(e.getKey(), e.getValue()));
         return top;
-    }
-
-    /** Wall time that stands still until {@link #start()}, so that start-up is not caught up afterwards. */
-    private static final class BenchWall implements SimClock.Wall {
-        private volatile long startedAt = -1;
-
-        void start() {
-            startedAt = System.nanoTime();
-        }
-
-        @Override
-        public long nanoTime() {
-            long s = startedAt;
-            return s < 0 ? 0 : System.nanoTime() - s;
-        }
-
-        @Override
-        public void sleepNanos(long nanos) throws InterruptedException {
-            SimClock.Wall.SYSTEM.sleepNanos(nanos);
-        }
     }
 
     /**

@@ -1,16 +1,14 @@
-package org.robograph.sim.demo;
-
-import org.robograph.sim.world.SimClock;
+package org.robograph.sim.world;
 
 /**
  * Wall time that stands still until {@link #start()}: a paced {@link SimClock} built on it counts from the
  * moment the simulation starts stepping, not from its construction, so that the seconds spent connecting
  * agents are not "caught up" at full speed afterwards (which would break the control loops).
  */
-final class StartableWall implements SimClock.Wall {
+public final class StartableWall implements SimClock.Wall {
     private volatile long startedAt = -1;
 
-    void start() {
+    public void start() {
         startedAt = System.nanoTime();
     }
 
