@@ -28,18 +28,28 @@ public final class Analyzer {
      * @param cancelled asked every few thousand states (as is the thread's interrupt flag, which is left
      *                  set): once it answers true the exploration stops with an incomplete result whose stop
      *                  reason is {@value #CANCELLED}
+     * @param threads   threads exploring the state space (the calling one and helpers); the result is the
+     *                  same for any number
      */
     public record Options(Limits limits, int maxInvariantRows, Optional<Function<String, Optional<PetriNet>>> library,
-                          BooleanSupplier cancelled) {
+                          BooleanSupplier cancelled, int threads) {
         public Options {
             java.util.Objects.requireNonNull(limits, "limits");
             java.util.Objects.requireNonNull(library, "library");
             java.util.Objects.requireNonNull(cancelled, "cancelled");
+            if (threads < 1) {
+                throw new IllegalArgumentException("threads must be at least 1: " + threads);
+            }
         }
 
-        /** Options that are never cancelled (except by interrupting the analysing thread). */
+        /** Options that are never cancelled (except by interrupting the analysing thread), on every processor. */
         public Options(Limits limits, int maxInvariantRows, Optional<Function<String, Optional<PetriNet>>> library) {
-            this(limits, maxInvariantRows, library, () -> false);
+            this(limits, maxInvariantRows, library, () -> false, defaultThreads());
+        }
+
+        /** One exploring thread per processor the JVM may use, at most {@link Analyzer#MAX_DEFAULT_THREADS}. */
+        public static int defaultThreads() {
+            return Math.max(1, Math.min(MAX_DEFAULT_THREADS, Runtime.getRuntime().availableProcessors()));
         }
 
         public static Options defaults() {
@@ -47,18 +57,25 @@ public final class Analyzer {
         }
 
         public Options withLimits(Limits l) {
-            return new Options(l, maxInvariantRows, library, cancelled);
+            return new Options(l, maxInvariantRows, library, cancelled, threads);
         }
 
         public Options withLibrary(Function<String, Optional<PetriNet>> resolver) {
-            return new Options(limits, maxInvariantRows, Optional.of(resolver), cancelled);
+            return new Options(limits, maxInvariantRows, Optional.of(resolver), cancelled, threads);
         }
 
         /** Stops the analysis once {@code test} answers true, e.g. {@code flag::get} of an AtomicBoolean. */
         public Options withCancel(BooleanSupplier test) {
-            return new Options(limits, maxInvariantRows, library, test);
+            return new Options(limits, maxInvariantRows, library, test, threads);
+        }
+
+        public Options withThreads(int n) {
+            return new Options(limits, maxInvariantRows, library, cancelled, n);
         }
     }
+
+    /** The most exploring threads {@link Options#defaultThreads} picks: one thread numbers states, the rest help. */
+    public static final int MAX_DEFAULT_THREADS = 4;
 
     /** The stop reason of a cancelled analysis; see {@link AnalysisReport#cancelled()}. */
     public static final String CANCELLED = StateSpace.CANCELLED;
@@ -70,7 +87,7 @@ public final class Analyzer {
     public static AnalysisReport analyzeBinary(PetriNet net, Options options) {
         FiringRule rule = FiringRule.of(net);
         PtNet pt = PtNet.of(net);
-        StateSpace g = StateSpace.explore(new BinarySemantics(rule), options.limits(), options.cancelled());
+        StateSpace g = StateSpace.explore(new BinarySemantics(rule), options.limits(), options.cancelled(), options.threads());
         List<Race> races = races(g, net, rule);
         return report(g, pt, "binary", AnalysisReport.BINARY_ABSTRACTION, options, races, subnetProblems(net, options));
     }
@@ -96,7 +113,7 @@ public final class Analyzer {
         int bits = allCovered ? Math.max(1, 64 - Long.numberOfLeadingZeros(maxBound)) : 8;
         StateSpace g;
         while (true) {
-            g = StateSpace.explore(new PtSemantics(net, bits), options.limits(), options.cancelled());
+            g = StateSpace.explore(new PtSemantics(net, bits), options.limits(), options.cancelled(), options.threads());
             if (g.overflowState() < 0 || bits >= 62 || unboundedProof(g) != null) {
                 break;
             }

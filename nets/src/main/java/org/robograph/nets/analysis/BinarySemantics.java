@@ -74,6 +74,27 @@ final class BinarySemantics implements Semantics {
         chooseWatchedPlaces(pc);
     }
 
+    /** A copy for another thread: the same compiled tables, its own scratch space. */
+    private BinarySemantics(BinarySemantics other) {
+        this.rule = other.rule;
+        this.initial = other.initial;
+        this.words = other.words;
+        this.transitionWords = other.transitionWords;
+        this.transitionCount = other.transitionCount;
+        this.need = other.need;
+        this.forbid = other.forbid;
+        this.keep = other.keep;
+        this.set = other.set;
+        this.watch = other.watch;
+        this.always = other.always;
+        this.candidates = new long[transitionWords];
+    }
+
+    @Override
+    public Semantics forThread() {
+        return new BinarySemantics(this);
+    }
+
     private void place(long[] mask, int base, List<String> ids) {
         for (String id : ids) {
             int p = rule.placeIndex(id).orElseThrow();

@@ -36,7 +36,6 @@ final class PtSemantics implements Semantics {
     private final long[][] delta;
     private final long[] initial;
     private final boolean hasFinals;
-    private final long[] next;
 
     PtSemantics(PtNet net, int bits) {
         if (bits < 1 || bits > 62) {
@@ -152,7 +151,6 @@ final class PtSemantics implements Semantics {
             anyFinal |= place.isFinal();
         }
         hasFinals = anyFinal;
-        next = new long[words];
     }
 
     int bits() {
@@ -214,20 +212,31 @@ final class PtSemantics implements Semantics {
 
     @Override
     public boolean fire(long[] m, int t) {
+        return fireAt(m, 0, t);
+    }
+
+    /** {@link #fire} on the marking at {@code m[off .. off + words)}. */
+    private boolean fireAt(long[] m, int off, int t) {
         int[] gw = growWord[t];
         int[] gs = growShift[t];
         long[] gm = growMax[t];
         for (int i = 0; i < gw.length; i++) {
-            if (((m[gw[i]] >>> gs[i]) & fieldMask) > gm[i]) {
+            if (((m[off + gw[i]] >>> gs[i]) & fieldMask) > gm[i]) {
                 return false;
             }
         }
         int[] dw = deltaWord[t];
         long[] d = delta[t];
         for (int i = 0; i < dw.length; i++) {
-            m[dw[i]] += d[i];
+            m[off + dw[i]] += d[i];
         }
         return true;
+    }
+
+    /** Keeps no scratch space: one instance serves every thread. */
+    @Override
+    public Semantics forThread() {
+        return this;
     }
 
     @Override
@@ -237,11 +246,10 @@ final class PtSemantics implements Semantics {
             if (!isEnabled(m, t)) {
                 continue;
             }
-            System.arraycopy(m, 0, next, 0, words);
-            if (!fire(next, t)) {
+            System.arraycopy(m, 0, out, k * words, words);
+            if (!fireAt(out, k * words, t)) {
                 return -1;
             }
-            System.arraycopy(next, 0, out, k * words, words);
             transitions[k++] = t;
         }
         return k - at;

@@ -3,9 +3,13 @@ package org.robograph.nets.analysis;
 /**
  * A firing rule over markings packed in {@code words()} longs, as the explorer needs it. Implementations
  * adapt {@link org.robograph.nets.model.FiringRule} (binary) or the P/T counter rule; none allocates once
- * built. An instance keeps scratch space for {@link #successors}: one exploration at a time.
+ * built. An instance may keep scratch space for {@link #successors}: one thread at a time, and
+ * {@link #forThread} for each other thread.
  */
 interface Semantics {
+    /** An instance for one more exploring thread: the same rule, sharing its tables, with scratch space of its own. */
+    Semantics forThread();
+
     int words();
 
     int placeCount();

@@ -3,17 +3,17 @@ package org.robograph.nets.analysis;
 import java.util.function.BooleanSupplier;
 
 /**
- * The reachability graph, explored breadth-first. An open-addressing hash table (linear probing) holds each
- * state's marking words <em>inline</em> with its hash and number, so a probe reads the table and never the
- * arena. States are expanded in blocks: the successors of up to {@value #BLOCK} states are generated into one
- * reusable buffer, repeats within the block are found in a small local table, and the home slots of the
- * others are touched in one tight loop before any is looked up, so their cache and TLB misses overlap.
- * States are numbered in discovery order; a paged {@code long[]} arena gives the marking of state {@code i}
- * (at offset {@code (i mod P) * words} of page {@code i / P}, pages of at most 256 KiB), read sequentially as the queue
- * advances: the BFS queue is the numbering itself. Per state a parent pointer and parent transition
- * ({@code int} arrays; shortest firing sequences); successor lists in compressed-row form. No object per
- * state; growth adds pages instead of copying. Bounded by {@link Limits} and a cancel test: when one stops it
- * the graph holds the states found so far and {@link #complete()} is false.
+ * The reachability graph, explored breadth-first. States are numbered in discovery order; a paged
+ * {@code long[]} arena gives the marking of state {@code i} (at offset {@code (i mod P) * words} of page
+ * {@code i / P}, pages of at most 256 KiB), read sequentially as the queue advances: the BFS queue is the
+ * numbering itself. The visited set is a {@link MarkingTable}. The queue is expanded in blocks of consecutive
+ * states ({@link SuccessorBlock}: successors generated, hashed, repeats within the block found, the rest
+ * looked up with their cache misses overlapped), handed out by a {@link BlockRing} to helper threads when
+ * there are several and numbered here in queue order, so the graph is the same with any number of threads.
+ * Per state a parent pointer and parent transition ({@code int} arrays; shortest firing sequences);
+ * successor lists in compressed-row form. No object per state; growth adds pages instead of copying.
+ * Bounded by {@link Limits} and a cancel test: when one stops it the graph holds the states found so far and
+ * {@link #complete()} is false.
  */
 final class StateSpace {
     /** Stop reason of a cancelled exploration. */
@@ -30,13 +30,21 @@ final class StateSpace {
     private static final int EDGE_PAGE_MASK = EDGE_PAGE - 1;
     private static final long MAX_EDGES = Integer.MAX_VALUE - 1;
     private static final int MIN_SLOTS = 1024;
-    /** Most states expanded together (their successors generated, then hashed and looked up as a batch). */
-    private static final int BLOCK = 256;
+    /**
+     * Successors per block, about: small enough that the table lines a block's look-ups touch stay in the
+     * cache until they are used (measured on philosophers and token rings: 128 to 512 best, 16,384 a third slower).
+     */
+    private static final int BLOCK_TARGET = 256;
+    /** Most states in one block. */
+    private static final int MAX_BLOCK_STATES = 256;
     /** Successors a block's buffer holds (more when one state can have more). */
     private static final int BLOCK_SUCCESSORS = 16384;
+    /** States found before helper threads start: small nets are done before a thread would be. */
+    private static final int HELPERS_FROM = 4096;
 
     private final Semantics semantics;
     private final int words;
+    private final int threads;
     // states per page of the arena and the per-state arrays: 2^pageBits, at most 256 KiB of arena
     private final int pageBits;
     private final int pageSize;
@@ -50,10 +58,8 @@ final class StateSpace {
     private int[][] parentTransition = new int[16][];
     private int[][] edgeStart = new int[16][];
     private int statePages;
-    // slot i at table[i * stride]: (hash << 32 | state index + 1), 0 when empty, then the marking's words
-    private final int stride;
-    private long[] table;
-    private int slotMask;
+    // helpers read it while this thread replaces it with a grown one
+    private volatile MarkingTable table;
     private int count;
 
     private int[][] edgeTarget = new int[16][];
@@ -69,13 +75,15 @@ final class StateSpace {
     private int overflowState = NONE;
     private long nanos;
     private long cpuNanos;
+    private long helperCpuNanos;
+    private int helpers;
     // what the slot touches read; kept so that the JIT cannot drop those loads
     private long touched;
 
-    private StateSpace(Semantics semantics, Limits limits, BooleanSupplier cancel) {
+    private StateSpace(Semantics semantics, Limits limits, BooleanSupplier cancel, int threads) {
         this.semantics = semantics;
         this.words = semantics.words();
-        this.stride = words + 1;
+        this.threads = Math.max(1, threads);
         this.pageBits = Math.max(4, PAGE_BYTES_BITS - 3 - (32 - Integer.numberOfLeadingZeros(Math.max(1, words) - 1)));
         this.pageSize = 1 << pageBits;
         this.pageMask = pageSize - 1;
@@ -96,16 +104,17 @@ final class StateSpace {
     }
 
     static StateSpace explore(Semantics semantics, Limits limits) {
-        return explore(semantics, limits, () -> false);
+        return explore(semantics, limits, () -> false, 1);
     }
 
     /**
-     * Explores until done, a limit is reached, or {@code cancel} answers true or the thread is interrupted
-     * (both looked at every {@link #CANCEL_CHECK_INTERVAL} states; the interrupt flag is left set). A
-     * cancelled graph is incomplete with stop reason {@link #CANCELLED}.
+     * Explores with {@code threads} threads (this one and helpers; the graph is the same for any number)
+     * until done, a limit is reached, or {@code cancel} answers true or the thread is interrupted (both looked
+     * at every {@link #CANCEL_CHECK_INTERVAL} states; the interrupt flag is left set). A cancelled graph is
+     * incomplete with stop reason {@link #CANCELLED}.
      */
-    static StateSpace explore(Semantics semantics, Limits limits, BooleanSupplier cancel) {
-        StateSpace s = new StateSpace(semantics, limits, cancel);
+    static StateSpace explore(Semantics semantics, Limits limits, BooleanSupplier cancel, int threads) {
+        StateSpace s = new StateSpace(semantics, limits, cancel, threads);
         long start = System.nanoTime();
         long cpuStart = threadCpuNanos();
         try {
@@ -117,17 +126,18 @@ final class StateSpace {
             s.edgeCount = s.expanded == 0 ? 0 : s.edgeBegin(s.expanded);
         }
         s.nanos = System.nanoTime() - start;
-        s.cpuNanos = cpuStart < 0 ? s.nanos : threadCpuNanos() - cpuStart;
+        s.cpuNanos = (cpuStart < 0 ? s.nanos : threadCpuNanos() - cpuStart) + s.helperCpuNanos;
         // the hash table is only for finding states; the passes after exploration get its memory
         s.peakBytes = s.bytes;
         if (s.table != null) {
-            s.bytes -= s.table.length * 8L;
+            s.bytes -= s.table.bytes();
             s.table = null;
         }
         return s;
     }
 
-    private static long threadCpuNanos() {
+    /** CPU time of the calling thread, or -1 where the JVM cannot measure it. */
+    static long threadCpuNanos() {
         var bean = java.lang.management.ManagementFactory.getThreadMXBean();
         return bean.isCurrentThreadCpuTimeSupported() ? bean.getCurrentThreadCpuTime() : -1;
     }
@@ -138,157 +148,152 @@ final class StateSpace {
 
     private void run() {
         int tc = semantics.transitionCount();
-        long tableBytes = ((long) MIN_SLOTS * stride) * 8;
+        long tableBytes = MarkingTable.bytes(MIN_SLOTS, words);
         if (!fits(tableBytes)) {
             stop(0, "max-memory is too small for the hash table");
             return;
         }
-        table = new long[MIN_SLOTS * stride];
-        slotMask = MIN_SLOTS - 1;
+        table = new MarkingTable(MIN_SLOTS, words);
         bytes = tableBytes;
-        // one block's successors: room for BLOCK states of a typical net, and always for one state's worst case
-        long worst = (long) Math.max(1, tc);
+        // each block has room for a typical run of states, and always for one state's worst case
+        int worst = Math.max(1, tc);
         long capacity = Math.max(worst, BLOCK_SUCCESSORS);
-        // per successor: its words, transition, hash, first occurrence, target, index if unique, and up to
-        // four local-table ints
-        long bufferBytes = capacity * (8L * words + 36) + (BLOCK + 1) * 4L;
-        if (!fits(bufferBytes) || capacity * words > Integer.MAX_VALUE - 8) {
-            stop(0, "max-memory is too small for the successor buffer");
+        int ringSize = BlockRing.size(threads);
+        long blockBytes = SuccessorBlock.bytes(capacity, MAX_BLOCK_STATES, words) * ringSize;
+        if (!fits(blockBytes) || capacity * words > Integer.MAX_VALUE - 8) {
+            stop(0, "max-memory is too small for the successor buffers");
             return;
         }
-        bytes += bufferBytes;
+        bytes += blockBytes;
         if (!addStatePage() || !addEdgePage()) {
             stop(0, "max-memory is too small for one page of states");
             return;
         }
-        long[] succ = new long[(int) (capacity * words)];
-        int[] succT = new int[(int) capacity];
-        int[] succH = new int[(int) capacity];
-        // within a block, successors met before (siblings share many): the first occurrence, and its state
-        int[] firstSeen = new int[(int) capacity];
-        int[] succTarget = new int[(int) capacity];
-        int[] uniqueAt = new int[(int) capacity];
-        int[] local = new int[Integer.highestOneBit((int) capacity * 2 - 1) * 2];
-        int[] first = new int[BLOCK + 1];
-        long[] cur = new long[words];
-        semantics.initial(cur);
-        int h0 = hash(cur, 0, words);
-        insert(cur, 0, NONE, NONE, h0, freeSlot(h0));
+        java.util.List<SuccessorBlock> blocks = new java.util.ArrayList<>();
+        for (int i = 0; i < ringSize; i++) {
+            blocks.add(new SuccessorBlock((int) capacity, MAX_BLOCK_STATES, words));
+        }
+        long[] initial = new long[words];
+        semantics.initial(initial);
+        int h0 = MarkingTable.hash(initial, 0, words);
+        insert(initial, 0, NONE, NONE, h0, table.freeSlot(h0));
+        BlockRing ring = new BlockRing(this, semantics, worst, blocks, MAX_BLOCK_STATES);
+        try {
+            explore(ring);
+        } finally {
+            ring.close();
+            helperCpuNanos = ring.helperCpuNanos();
+            helpers = ring.helperCount();
+        }
+    }
+
+    /** Commits blocks in queue order until every state is expanded or a limit stops it. */
+    private void explore(BlockRing ring) {
         long e = 0;
-        long sink = 0;
         int nextCheck = CANCEL_CHECK_INTERVAL;
-        for (int s = 0; s < count; ) {
-            if (s >= nextCheck) {
+        ring.publish(count, 1);
+        while (true) {
+            if (expanded >= nextCheck) {
                 nextCheck += CANCEL_CHECK_INTERVAL;
                 if (cancelled()) {
-                    stop(s, CANCELLED);
+                    stop(expanded, CANCELLED);
                     return;
                 }
             }
-            // 1. the successors of a block of discovered states, into one buffer
-            int n = 0;
-            int used = 0;
-            int overflow = -1;
-            while (n < BLOCK && s + n < count && capacity - used >= worst) {
-                marking(s + n, cur);
-                int k = semantics.successors(cur, succ, succT, used);
-                if (k < 0) {
-                    overflow = s + n;
-                    break;
-                }
-                first[n++] = used;
-                used += k;
+            if (!ring.hasHelpers() && threads > 1 && count >= HELPERS_FROM) {
+                ring.startHelpers(threads - 1, semantics);
             }
-            first[n] = used;
-            // 2. hash them and find repeats within the block in a small local table (siblings share many
-            // successors); then touch the home slots of the others in the big table in a loop without
-            // branches, so that their cache and TLB misses overlap instead of coming one after the other
-            int localMask = Integer.highestOneBit(Math.max(1, used) * 2 - 1) * 2 - 1;
-            int unique = 0;
-            for (int i = 0; i < used; i++) {
-                int h = hash(succ, i * words, words);
-                succH[i] = h;
-                int ls = (h ^ (h >>> 16)) & localMask;
-                while (true) {
-                    int j = local[ls] - 1;
-                    if (j < 0) {
-                        local[ls] = i + 1;
-                        firstSeen[i] = i;
-                        uniqueAt[unique++] = i;
-                        break;
-                    }
-                    if (succH[j] == h && sameSuccessor(succ, i, j)) {
-                        firstSeen[i] = j;
-                        break;
-                    }
-                    ls = (ls + 1) & localMask;
-                }
+            var next = ring.next();
+            if (next.isEmpty()) {
+                break;
             }
-            java.util.Arrays.fill(local, 0, localMask + 1, 0);
-            int mask = slotMask;
-            long[] tab = table;
-            int last = tab.length - 1;
-            for (int q = 0; q < unique; q++) {
-                int at = (succH[uniqueAt[q]] & mask) * stride;
-                // the home slot's line and the next one: a slot may straddle two, and probing goes on
-                sink += tab[at] + tab[Math.min(at + 8, last)];
+            SuccessorBlock b = next.get();
+            e = commit(b, e);
+            if (e < 0) {
+                return;
             }
-            // 3. look each one up (now in cache) and insert the new ones, in order: numbering is BFS order
-            for (int j = 0; j < n; j++, s++) {
-                setEdgeStart(s, e);
-                int from = first[j];
-                int to = first[j + 1];
-                if (!ensureEdgeCapacity(e + (to - from))) {
-                    stop(s, "max-memory reached after " + count + " states (edges)");
-                    return;
-                }
-                for (int i = from; i < to; i++) {
+            if (b.overflow() >= 0) {
+                setEdgeStart(expanded, e);
+                overflowState = b.overflow();
+                stop(b.overflow(), "a token count exceeds the counter width (a place may be unbounded)");
+                return;
+            }
+            // from here on a helper may reuse the block
+            ring.committed();
+            // blocks of about BLOCK_TARGET successors: their look-ups stay in the cache between touch and use
+            long degree = Math.max(1, e / Math.max(1, expanded));
+            ring.publish(count, (int) Math.max(1, BLOCK_TARGET / degree));
+        }
+        complete = true;
+    }
+
+    /**
+     * Numbers the block's new successors (looking up again those the preparing thread did not find: another
+     * block may have added them since) and records its edges. Returns the edge count after it, or -1 when a
+     * limit stopped the exploration.
+     */
+    private long commit(SuccessorBlock b, long e) {
+        final int words = this.words;
+        int used = b.first[b.states()];
+        long sink = 0;
+        for (int i = 0; i < used; i++) {
+            if (b.firstSeen[i] == i && b.found[i] < 0) {
+                sink += table.touch(b.hash[i]);
+            }
+        }
+        touched += sink;
+        int s = b.from();
+        for (int j = 0; j < b.states(); j++, s++) {
+            setEdgeStart(s, e);
+            int from = b.first[j];
+            int to = b.first[j + 1];
+            if (!ensureEdgeCapacity(e + (to - from))) {
+                stop(s, "max-memory reached after " + count + " states (edges)");
+                return -1;
+            }
+            for (int i = from; i < to; i++) {
+                int seen = b.firstSeen[i];
+                int target;
+                if (seen != i) {
+                    target = b.target[seen];
+                } else if (b.found[i] >= 0) {
+                    target = b.found[i];
+                } else {
                     int off = i * words;
-                    int h = succH[i];
-                    int target;
-                    int seen = firstSeen[i];
-                    int slot = seen == i ? probe(succ, off, h) : 0;
-                    if (seen != i) {
-                        target = succTarget[seen];
-                    } else if (slot >= 0) {
-                        target = (int) table[slot * stride] - 1;
+                    int h = b.hash[i];
+                    int slot = table.find(b.marking, off, h);
+                    if (slot >= 0) {
+                        target = table.state(slot);
                     } else {
                         if (count >= maxStates) {
                             stop(s, "max-states (" + maxStates + ") reached");
-                            return;
+                            return -1;
                         }
-                        int probed = slotMask;
+                        MarkingTable before = table;
                         if (!ensureStateCapacity()) {
                             stop(s, "max-memory reached after " + count + " states");
-                            return;
+                            return -1;
                         }
-                        int free = slotMask == probed ? -1 - slot : freeSlot(h);
-                        target = insert(succ, off, s, succT[i], h, free);
+                        int free = table == before ? -1 - slot : table.freeSlot(h);
+                        target = insert(b.marking, off, s, b.transition[i], h, free);
                     }
-                    succTarget[i] = target;
-                    int page = (int) (e >>> EDGE_PAGE_BITS);
-                    int at = (int) (e & EDGE_PAGE_MASK);
-                    edgeTarget[page][at] = target;
-                    edgeTransition[page][at] = succT[i];
-                    e++;
                 }
-                if (s + 1 >= (long) statePages << pageBits && !addStatePage()) {
-                    stop(s, "max-memory reached after " + count + " states");
-                    return;
-                }
-                setEdgeStart(s + 1, e);
-                edgeCount = e;
-                expanded = s + 1;
+                b.target[i] = target;
+                int page = (int) (e >>> EDGE_PAGE_BITS);
+                int at = (int) (e & EDGE_PAGE_MASK);
+                edgeTarget[page][at] = target;
+                edgeTransition[page][at] = b.transition[i];
+                e++;
             }
-            if (overflow >= 0) {
-                setEdgeStart(s, e);
-                overflowState = overflow;
-                stop(overflow, "a token count exceeds the counter width (a place may be unbounded)");
-                return;
+            if (s + 1 >= (long) statePages << pageBits && !addStatePage()) {
+                stop(s, "max-memory reached after " + count + " states");
+                return -1;
             }
+            setEdgeStart(s + 1, e);
+            edgeCount = e;
+            expanded = s + 1;
         }
-        touched = sink;
-        complete = true;
+        return e;
     }
 
     private void stop(int state, String reason) {
@@ -357,90 +362,17 @@ final class StateSpace {
             return false;
         }
         // load factor at most 0.7; growing needs the old and the new table at once
-        long slots = (long) slotMask + 1;
+        long slots = table.capacity();
         if ((long) count * 10 >= slots * 7) {
-            long newBytes = (slots * 2 * stride) * 8;
-            if (slots * 2 * stride > Integer.MAX_VALUE - 8 || !fits(newBytes)) {
+            long newBytes = MarkingTable.bytes(slots * 2, words);
+            if (slots * 2 * (words + 1) > Integer.MAX_VALUE - 8 || !fits(newBytes)) {
                 return false;
             }
-            rehash((int) (slots * 2));
+            MarkingTable grown = table.grownTo((int) (slots * 2));
+            bytes += grown.bytes() - table.bytes();
+            table = grown;
         }
         return true;
-    }
-
-    private void rehash(int slots) {
-        long[] old = table;
-        long[] next = new long[slots * stride];
-        int mask = slots - 1;
-        for (int from = 0; from < old.length; from += stride) {
-            long entry = old[from];
-            if (entry != 0) {
-                int slot = (int) (entry >>> 32) & mask;
-                while (next[slot * stride] != 0) {
-                    slot = (slot + 1) & mask;
-                }
-                System.arraycopy(old, from, next, slot * stride, words + 1);
-            }
-        }
-        bytes += (long) (next.length - old.length) * 8;
-        table = next;
-        slotMask = mask;
-    }
-
-    private boolean sameSuccessor(long[] succ, int i, int j) {
-        int a = i * words;
-        int b = j * words;
-        for (int w = 0; w < words; w++) {
-            if (succ[a + w] != succ[b + w]) {
-                return false;
-            }
-        }
-        return true;
-    }
-
-    private static int hash(long[] m, int off, int words) {
-        long h = 0x9E3779B97F4A7C15L;
-        for (int w = 0; w < words; w++) {
-            h = (h ^ m[off + w]) * 0xBF58476D1CE4E5B9L;
-            h ^= h >>> 31;
-        }
-        return (int) (h ^ (h >>> 32));
-    }
-
-    /** The slot holding the marking {@code m[off .. off + words)}, or {@code -1 - s} for the empty slot s ending the search. */
-    private int probe(long[] m, int off, int h) {
-        final long[] t = table;
-        final int stride = this.stride;
-        final int words = this.words;
-        int slot = h & slotMask;
-        while (true) {
-            int base = slot * stride;
-            long entry = t[base];
-            if (entry == 0) {
-                return -1 - slot;
-            }
-            if ((int) (entry >>> 32) == h) {
-                boolean same = true;
-                for (int w = 0; w < words; w++) {
-                    if (t[base + 1 + w] != m[off + w]) {
-                        same = false;
-                        break;
-                    }
-                }
-                if (same) {
-                    return slot;
-                }
-            }
-            slot = (slot + 1) & slotMask;
-        }
-    }
-
-    private int freeSlot(int h) {
-        int slot = h & slotMask;
-        while (table[slot * stride] != 0) {
-            slot = (slot + 1) & slotMask;
-        }
-        return slot;
     }
 
     private int insert(long[] m, int off, int from, int transition, int h, int slot) {
@@ -450,10 +382,13 @@ final class StateSpace {
         System.arraycopy(m, off, arena[page], at * words, words);
         parent[page][at] = from;
         parentTransition[page][at] = transition;
-        int base = slot * stride;
-        table[base] = ((long) h << 32) | (idx + 1L);
-        System.arraycopy(m, off, table, base + 1, words);
+        table.put(slot, m, off, h, idx);
         return idx;
+    }
+
+    /** The visited set as it is now (helpers read it while the explorer grows it). */
+    MarkingTable table() {
+        return table;
     }
 
     Semantics semantics() {
@@ -489,6 +424,11 @@ final class StateSpace {
     /** CPU time of the exploring thread (wall time where the JVM cannot measure it). */
     long cpuNanos() {
         return cpuNanos;
+    }
+
+    /** Helper threads that took part (none for a small net: it is done before they would start). */
+    int helpers() {
+        return helpers;
     }
 
     /** Most bytes the exploration held (the hash table included, which is released once it ends). */

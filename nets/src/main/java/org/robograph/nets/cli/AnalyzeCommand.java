@@ -59,6 +59,11 @@ public final class AnalyzeCommand implements Callable<Integer> {
             description = "stop before the state store exceeds SIZE (default ${DEFAULT-VALUE}; e.g. 512M)")
     String maxMemory;
 
+    @Option(names = "--threads", paramLabel = "N",
+            description = "threads exploring the state space (default: one per processor, at most "
+                    + Analyzer.MAX_DEFAULT_THREADS + "); the result is the same for any number")
+    int threads = Analyzer.Options.defaultThreads();
+
     @Option(names = "--library", paramLabel = "DIR",
             description = "folders of library nets for checking sub-net calls (default: the built-in library)")
     List<Path> library = new ArrayList<>();
@@ -70,6 +75,9 @@ public final class AnalyzeCommand implements Callable<Integer> {
         Limits limits;
         try {
             limits = new Limits(maxStates, Limits.parseSize(maxMemory));
+            if (threads < 1) {
+                throw new IllegalArgumentException("--threads must be at least 1, not " + threads);
+            }
         } catch (IllegalArgumentException e) {
             err.println("analyze: " + e.getMessage());
             return 2;
@@ -81,7 +89,7 @@ public final class AnalyzeCommand implements Callable<Integer> {
             return 2;
         }
         Analyzer.Options options = new Analyzer.Options(limits, org.robograph.nets.analysis.Invariants.DEFAULT_MAX_ROWS,
-                java.util.Optional.empty());
+                java.util.Optional.empty()).withThreads(threads);
         AnalysisReport report;
         try {
             NetLibrary lib = library.isEmpty() ? NetLibrary.builtIn() : NetLibrary.of(library);

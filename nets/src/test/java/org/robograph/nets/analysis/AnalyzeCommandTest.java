@@ -63,6 +63,25 @@ class AnalyzeCommandTest {
         assertThat(run("analyze", bad.toString())).isEqualTo(2);
         assertThat(run("analyze", dir.resolve("missing.net.xml").toString())).isEqualTo(2);
         assertThat(run("analyze", sample("ERK-PT-000001").toString(), "--max-memory", "lots")).isEqualTo(2);
+        assertThat(run("analyze", sample("ERK-PT-000001").toString(), "--threads", "0")).isEqualTo(2);
+        assertThat(err.toString()).contains("--threads must be at least 1, not 0");
+    }
+
+    @Test
+    void theThreadCountChangesNothingButTheCostInTheReport() throws Exception {
+        assertThat(run("analyze", sample("Philosophers-PT-000005").toString(), "--json", "--threads", "1")).isEqualTo(1);
+        JsonNode one = withoutCosts(out.toString());
+        out.getBuffer().setLength(0);
+        assertThat(run("analyze", sample("Philosophers-PT-000005").toString(), "--json", "--threads", "3")).isEqualTo(1);
+        assertThat(withoutCosts(out.toString())).isEqualTo(one);
+        assertThat(one.get("states").asLong()).isEqualTo(243);
+    }
+
+    private static JsonNode withoutCosts(String json) throws Exception {
+        var tree = (com.fasterxml.jackson.databind.node.ObjectNode) new ObjectMapper().readTree(json);
+        assertThat(tree.has("seconds")).isTrue();
+        tree.remove(java.util.List.of("seconds", "cpu_seconds", "memory_bytes"));
+        return tree;
     }
 
     @Test

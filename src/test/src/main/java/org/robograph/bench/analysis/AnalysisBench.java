@@ -47,6 +47,10 @@ public final class AnalysisBench implements Callable<Integer> {
     @Option(names = "--quick", description = "small models only (a smoke run)")
     boolean quick;
 
+    @Option(names = "--threads", paramLabel = "N",
+            description = "exploring threads (default: one per processor, at most " + Analyzer.MAX_DEFAULT_THREADS + ")")
+    int threads = Analyzer.Options.defaultThreads();
+
     @Option(names = "--json", paramLabel = "FILE", description = "also write the rows as JSON")
     Path json;
 
@@ -106,7 +110,7 @@ public final class AnalysisBench implements Callable<Integer> {
             return null;
         }
         PetriNet net = make.apply(n);
-        Analyzer.Options options = Analyzer.Options.defaults().withLimits(new Limits(maxStates, memory));
+        Analyzer.Options options = Analyzer.Options.defaults().withLimits(new Limits(maxStates, memory)).withThreads(threads);
         AnalysisReport best = null;
         int total = maxStates == Long.MAX_VALUE ? runs + 1 : 1;
         for (int i = 0; i < total; i++) {
@@ -114,7 +118,7 @@ public final class AnalysisBench implements Callable<Integer> {
             if (i == 0 && total > 1) {
                 continue;
             }
-            if (best == null || r.cpuSeconds() < best.cpuSeconds()) {
+            if (best == null || r.seconds() < best.seconds()) {
                 best = r;
             }
         }
