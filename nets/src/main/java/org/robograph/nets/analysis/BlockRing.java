@@ -14,8 +14,8 @@ import java.util.concurrent.locks.LockSupport;
  * threads: helpers only save the explorer work. A block the helpers have not claimed yet the explorer
  * prepares itself, so the ring works without helpers too.
  * <p>
- * A ring of {@code 2 × threads} blocks bounds how far helpers run ahead: the further ahead, the more of
- * their look-ups miss states the explorer added meanwhile, which it must then look up again.
+ * The ring's size bounds how far helpers run ahead: the further ahead, the more of their look-ups miss
+ * states the explorer added meanwhile, which it must then look up again.
  */
 final class BlockRing {
     private static final int FREE = 0;
@@ -57,9 +57,12 @@ final class BlockRing {
         this.maxStatesPerBlock = Math.max(1, Math.min(maxStatesPerBlock, this.blocks[0].capacity() / this.worst));
     }
 
-    /** Ring size for {@code threads} exploring threads. */
+    /**
+     * Ring size for {@code threads} exploring threads: room for each helper to run a few blocks ahead while
+     * the explorer commits (with two per thread a helper sat idle for up to a fifth of the run).
+     */
     static int size(int threads) {
-        return Math.max(2, 2 * threads);
+        return threads == 1 ? 2 : 4 * threads;
     }
 
     /** Starts {@code n} helper threads, each with its own copy of the semantics. */

@@ -10,8 +10,9 @@ import java.util.function.BooleanSupplier;
  * states ({@link SuccessorBlock}: successors generated, hashed, repeats within the block found, the rest
  * looked up with their cache misses overlapped), handed out by a {@link BlockRing} to helper threads when
  * there are several and numbered here in queue order, so the graph is the same with any number of threads.
- * Per state a parent pointer and parent transition ({@code int} arrays; shortest firing sequences);
- * successor lists in compressed-row form. No object per state; growth adds pages instead of copying.
+ * Per state a parent pointer ({@code int} pages; shortest firing sequences, the transitions found again
+ * when one is asked for); successor lists in compressed-row form, transitions as narrow as the net allows
+ * ({@link EdgeTransitions}). No object per state; growth adds pages instead of copying.
  * Bounded by {@link Limits} and a cancel test: when one stops it the graph holds the states found so far and
  * {@link #complete()} is false.
  */
@@ -55,7 +56,6 @@ final class StateSpace {
 
     private long[][] arena = new long[16][];
     private int[][] parent = new int[16][];
-    private int[][] parentTransition = new int[16][];
     private int[][] edgeStart = new int[16][];
     private int statePages;
     // helpers read it while this thread replaces it with a grown one
@@ -63,7 +63,7 @@ final class StateSpace {
     private int count;
 
     private int[][] edgeTarget = new int[16][];
-    private int[][] edgeTransition = new int[16][];
+    private final EdgeTransitions edgeTransitions;
     private int edgePages;
     private long edgeCount;
 
@@ -90,6 +90,7 @@ final class StateSpace {
         this.maxStates = Math.min(limits.maxStates(), Integer.MAX_VALUE - 1);
         this.memoryBudget = Math.min(limits.maxMemory(), available(limits.maxMemory()));
         this.cancel = cancel;
+        this.edgeTransitions = new EdgeTransitions(semantics.transitionCount(), EDGE_PAGE_BITS);
     }
 
     /** Heap the JVM can still give, with a margin for the analysis passes; collects garbage first if that matters. */
@@ -176,7 +177,7 @@ final class StateSpace {
         long[] initial = new long[words];
         semantics.initial(initial);
         int h0 = MarkingTable.hash(initial, 0, words);
-        insert(initial, 0, NONE, NONE, h0, table.freeSlot(h0));
+        insert(initial, 0, NONE, h0, table.freeSlot(h0));
         BlockRing ring = new BlockRing(this, semantics, worst, blocks, MAX_BLOCK_STATES);
         try {
             explore(ring);
@@ -234,12 +235,9 @@ final class StateSpace {
      */
     private long commit(SuccessorBlock b, long e) {
         final int words = this.words;
-        int used = b.first[b.states()];
         long sink = 0;
-        for (int i = 0; i < used; i++) {
-            if (b.firstSeen[i] == i && b.found[i] < 0) {
-                sink += table.touch(b.hash[i]);
-            }
+        for (int q = 0; q < b.missingCount; q++) {
+            sink += table.touch(b.hash[b.missing[q]]);
         }
         touched += sink;
         int s = b.from();
@@ -252,37 +250,37 @@ final class StateSpace {
                 return -1;
             }
             for (int i = from; i < to; i++) {
-                int seen = b.firstSeen[i];
-                int target;
-                if (seen != i) {
-                    target = b.target[seen];
-                } else if (b.found[i] >= 0) {
-                    target = b.found[i];
-                } else {
-                    int off = i * words;
-                    int h = b.hash[i];
-                    int slot = table.find(b.marking, off, h);
-                    if (slot >= 0) {
-                        target = table.state(slot);
+                int target = b.resolved[i];
+                if (target < 0) {
+                    int first = -1 - target;
+                    if (first != i) {
+                        target = b.target[first];
                     } else {
-                        if (count >= maxStates) {
-                            stop(s, "max-states (" + maxStates + ") reached");
-                            return -1;
+                        int off = i * words;
+                        int h = b.hash[i];
+                        int slot = table.find(b.marking, off, h);
+                        if (slot >= 0) {
+                            target = table.state(slot);
+                        } else {
+                            if (count >= maxStates) {
+                                stop(s, "max-states (" + maxStates + ") reached");
+                                return -1;
+                            }
+                            MarkingTable before = table;
+                            if (!ensureStateCapacity()) {
+                                stop(s, "max-memory reached after " + count + " states");
+                                return -1;
+                            }
+                            int free = table == before ? -1 - slot : table.freeSlot(h);
+                            target = insert(b.marking, off, s, h, free);
                         }
-                        MarkingTable before = table;
-                        if (!ensureStateCapacity()) {
-                            stop(s, "max-memory reached after " + count + " states");
-                            return -1;
-                        }
-                        int free = table == before ? -1 - slot : table.freeSlot(h);
-                        target = insert(b.marking, off, s, b.transition[i], h, free);
+                        b.target[i] = target;
                     }
                 }
-                b.target[i] = target;
                 int page = (int) (e >>> EDGE_PAGE_BITS);
                 int at = (int) (e & EDGE_PAGE_MASK);
                 edgeTarget[page][at] = target;
-                edgeTransition[page][at] = b.transition[i];
+                edgeTransitions.set(e, b.transition[i]);
                 e++;
             }
             if (s + 1 >= (long) statePages << pageBits && !addStatePage()) {
@@ -312,7 +310,7 @@ final class StateSpace {
     }
 
     private boolean addStatePage() {
-        long pageBytes = (long) pageSize * (8L * words + 12);
+        long pageBytes = (long) pageSize * (8L * words + 8);
         if (!fits(pageBytes)) {
             return false;
         }
@@ -320,12 +318,10 @@ final class StateSpace {
             int n = arena.length * 2;
             arena = java.util.Arrays.copyOf(arena, n);
             parent = java.util.Arrays.copyOf(parent, n);
-            parentTransition = java.util.Arrays.copyOf(parentTransition, n);
             edgeStart = java.util.Arrays.copyOf(edgeStart, n);
         }
         arena[statePages] = new long[pageSize * words];
         parent[statePages] = new int[pageSize];
-        parentTransition[statePages] = new int[pageSize];
         edgeStart[statePages] = new int[pageSize];
         statePages++;
         bytes += pageBytes;
@@ -342,16 +338,15 @@ final class StateSpace {
     }
 
     private boolean addEdgePage() {
-        long pageBytes = EDGE_PAGE * 8L;
+        long pageBytes = EDGE_PAGE * 4L + edgeTransitions.pageBytes();
         if (!fits(pageBytes)) {
             return false;
         }
         if (edgePages == edgeTarget.length) {
             edgeTarget = java.util.Arrays.copyOf(edgeTarget, edgePages * 2);
-            edgeTransition = java.util.Arrays.copyOf(edgeTransition, edgePages * 2);
         }
         edgeTarget[edgePages] = new int[EDGE_PAGE];
-        edgeTransition[edgePages] = new int[EDGE_PAGE];
+        edgeTransitions.addPage();
         edgePages++;
         bytes += pageBytes;
         return true;
@@ -375,13 +370,12 @@ final class StateSpace {
         return true;
     }
 
-    private int insert(long[] m, int off, int from, int transition, int h, int slot) {
+    private int insert(long[] m, int off, int from, int h, int slot) {
         int idx = count++;
         int page = idx >>> pageBits;
         int at = idx & pageMask;
         System.arraycopy(m, off, arena[page], at * words, words);
         parent[page][at] = from;
-        parentTransition[page][at] = transition;
         table.put(slot, m, off, h, idx);
         return idx;
     }
@@ -458,24 +452,44 @@ final class StateSpace {
     }
 
     int edgeTransition(int edge) {
-        return edgeTransition[edge >>> EDGE_PAGE_BITS][edge & EDGE_PAGE_MASK];
+        return edgeTransitions.get(edge);
     }
 
     private int parentOf(int s) {
         return parent[s >>> pageBits][s & pageMask];
     }
 
-    /** The shortest firing sequence (transition indexes) from the initial marking to {@code state}. */
+    /**
+     * The shortest firing sequence (transition indexes) from the initial marking to {@code state}. Each step is
+     * the first transition of the parent's that reaches the child: the one that discovered it, since a
+     * state's successors are numbered in transition order (so it need not be stored per state).
+     */
     int[] pathTo(int state) {
         int n = 0;
         for (int s = state; parentOf(s) != NONE; s = parentOf(s)) {
             n++;
         }
         int[] path = new int[n];
+        long[] from = new long[words];
+        long[] to = new long[words];
         for (int s = state; parentOf(s) != NONE; s = parentOf(s)) {
-            path[--n] = parentTransition[s >>> pageBits][s & pageMask];
+            marking(parentOf(s), from);
+            marking(s, to);
+            path[--n] = firstTransitionBetween(from, to);
         }
         return path;
+    }
+
+    private int firstTransitionBetween(long[] from, long[] to) {
+        for (int t = 0; t < semantics.transitionCount(); t++) {
+            if (semantics.isEnabled(from, t)) {
+                long[] next = from.clone();
+                if (semantics.fire(next, t) && java.util.Arrays.equals(next, to)) {
+                    return t;
+                }
+            }
+        }
+        throw new IllegalStateException("no transition leads from a state to the child it discovered");
     }
 
     /** Bytes still available under the budget, for the component pass. */

@@ -9,7 +9,7 @@ package org.robograph.nets.analysis;
  * The buffers are allocated once and reused block after block.
  */
 final class SuccessorBlock {
-    /** No state found, or no overflow. */
+    /** No overflow. */
     static final int NONE = -1;
 
     private final int words;
@@ -18,11 +18,16 @@ final class SuccessorBlock {
     final long[] marking;
     final int[] transition;
     final int[] hash;
-    /** the first successor in this block equal to successor {@code i} ({@code i} itself for a first occurrence) */
-    final int[] firstSeen;
-    /** for a first occurrence, the state the look-up found, or {@link #NONE} */
-    final int[] found;
-    /** successor {@code i}'s state, filled in by the committing thread */
+    /**
+     * Successor {@code i}'s state when known ({@code >= 0}: the look-up found it or its first occurrence in
+     * the block); otherwise {@code -1 - j} for its first occurrence {@code j} in the block, {@code j == i} for
+     * a first occurrence the look-up did not find.
+     */
+    final int[] resolved;
+    /** the unresolved first occurrences, {@code missing[0 .. missingCount)} */
+    final int[] missing;
+    int missingCount;
+    /** successor {@code i}'s state, filled in by the committing thread for the unresolved first occurrences */
     final int[] target;
     /** the successors of state {@code from + j} are {@code first[j] .. first[j + 1]} */
     final int[] first;
@@ -42,8 +47,8 @@ final class SuccessorBlock {
         marking = new long[capacity * words];
         transition = new int[capacity];
         hash = new int[capacity];
-        firstSeen = new int[capacity];
-        found = new int[capacity];
+        resolved = new int[capacity];
+        missing = new int[capacity];
         target = new int[capacity];
         first = new int[maxStates + 1];
         uniqueAt = new int[capacity];
@@ -104,15 +109,31 @@ final class SuccessorBlock {
         for (int q = 0; q < unique; q++) {
             sink += table.touch(hash[uniqueAt[q]]);
         }
+        int m = 0;
         for (int q = 0; q < unique; q++) {
             int i = uniqueAt[q];
             int slot = table.find(marking, i * words, hash[i]);
-            found[i] = slot >= 0 ? table.state(slot) : NONE;
+            if (slot >= 0) {
+                resolved[i] = table.state(slot);
+            } else {
+                missing[m++] = i;
+            }
+        }
+        missingCount = m;
+        // repeats of a first occurrence that was found are found too
+        for (int i = 0; i < used; i++) {
+            int r = resolved[i];
+            if (r < 0 && -1 - r != i && resolved[-1 - r] >= 0) {
+                resolved[i] = resolved[-1 - r];
+            }
         }
         touched += sink;
     }
 
-    /** Hashes successors {@code 0 .. used - 1}, fills {@link #firstSeen}; returns how many are first occurrences. */
+    /**
+     * Hashes successors {@code 0 .. used - 1} and points each at its first occurrence ({@link #resolved}
+     * {@code = -1 - j}); returns how many are first occurrences, listed in {@code uniqueAt}.
+     */
     private int markRepeats(int used) {
         int localMask = Integer.highestOneBit(Math.max(1, used) * 2 - 1) * 2 - 1;
         int unique = 0;
@@ -124,12 +145,12 @@ final class SuccessorBlock {
                 int j = local[ls] - 1;
                 if (j < 0) {
                     local[ls] = i + 1;
-                    firstSeen[i] = i;
+                    resolved[i] = -1 - i;
                     uniqueAt[unique++] = i;
                     break;
                 }
                 if (hash[j] == h && sameSuccessor(i, j)) {
-                    firstSeen[i] = j;
+                    resolved[i] = -1 - j;
                     break;
                 }
                 ls = (ls + 1) & localMask;

@@ -25,16 +25,18 @@ import picocli.CommandLine.Option;
 /**
  * States per second of the binary analyzer (the dispatcher's FiringRule, compiled into masks) on the scalable models:
  * dining philosophers N=5..12, token rings, and two nets of 100+ places explored up to
- * {@code --goal-states}. Each row is the explorations with the least CPU time of {@code --runs} (after one
- * warm-up; the large rows run once). Wall and CPU time are both shown because the machine may be shared:
- * "st/cpu-s" is states per CPU-second of the exploring thread. "store" is the analyzer's own arrays,
- * "heap peak" the JVM's peak heap use over the whole run (post-exploration passes included). The system load
- * average before and after is printed too: on a shared machine both wall and CPU time grow with it.
+ * {@code --goal-states}. Each row is the fastest (wall time) of {@code --runs} explorations in this JVM; "first
+ * st/s" is the first of them, which also pays for JIT compilation and for the heap's first growth (on a VM
+ * whose fresh memory is slow to fault in, that is most of the difference). Wall and CPU time are both shown
+ * because the machine may be shared: "st/cpu-s" is states per CPU-second of all exploring threads. "store"
+ * is the analyzer's own arrays, "heap peak" the JVM's peak heap use over the whole run (post-exploration
+ * passes included). The system load average before and after is printed too: on a shared machine both wall
+ * and CPU time grow with it.
  */
 @Command(name = "analysis", mixinStandardHelpOptions = true,
         description = "Reachability throughput (states/s) and memory on philosophers and token rings.")
 public final class AnalysisBench implements Callable<Integer> {
-    @Option(names = "--runs", defaultValue = "3", description = "explorations per model; the fastest is reported")
+    @Option(names = "--runs", defaultValue = "3", description = "explorations per model; the fastest is reported (default ${DEFAULT-VALUE})")
     int runs;
 
     @Option(names = "--goal-states", defaultValue = "10000000",
@@ -57,8 +59,9 @@ public final class AnalysisBench implements Callable<Integer> {
     @Option(names = "--only", paramLabel = "TEXT", description = "run only the models whose name contains TEXT")
     String only = "";
 
-    record Row(String model, int places, int transitions, long states, long edges, boolean complete,
-               double seconds, double cpuSeconds, double statesPerSecond, double statesPerCpuSecond, double storeMiB) {
+    record Row(String model, int places, int transitions, long states, long edges, boolean complete, int threads,
+               double seconds, double cpuSeconds, double statesPerSecond, double statesPerCpuSecond,
+               double firstStatesPerSecond, double storeMiB) {
     }
 
     @Override
@@ -79,13 +82,14 @@ public final class AnalysisBench implements Callable<Integer> {
         }
         rows.removeIf(java.util.Objects::isNull);
         long heapPeak = heapPeak();
-        System.out.printf(Locale.ROOT, "%-16s %6s %5s %10s %11s %4s %8s %8s %10s %10s %9s%n",
-                "model", "places", "trans", "states", "edges", "done", "wall s", "cpu s", "states/s", "st/cpu-s",
-                "store MiB");
+        System.out.printf(Locale.ROOT, "%-16s %6s %5s %10s %11s %4s %3s %8s %8s %10s %10s %10s %9s%n",
+                "model", "places", "trans", "states", "edges", "done", "thr", "wall s", "cpu s", "states/s", "st/cpu-s",
+                "first st/s", "store MiB");
         for (Row r : rows) {
-            System.out.printf(Locale.ROOT, "%-16s %6d %5d %10d %11d %4s %8.3f %8.3f %10.0f %10.0f %9.1f%n", r.model(),
-                    r.places(), r.transitions(), r.states(), r.edges(), r.complete() ? "yes" : "no", r.seconds(),
-                    r.cpuSeconds(), r.statesPerSecond(), r.statesPerCpuSecond(), r.storeMiB());
+            System.out.printf(Locale.ROOT, "%-16s %6d %5d %10d %11d %4s %3d %8.3f %8.3f %10.0f %10.0f %10.0f %9.1f%n",
+                    r.model(), r.places(), r.transitions(), r.states(), r.edges(), r.complete() ? "yes" : "no",
+                    r.threads(), r.seconds(), r.cpuSeconds(), r.statesPerSecond(), r.statesPerCpuSecond(),
+                    r.firstStatesPerSecond(), r.storeMiB());
         }
         double loadAfter = ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage();
         System.out.printf(Locale.ROOT, "JVM heap peak %.1f MiB (max heap %.1f MiB), %d processors, load average %.1f"
@@ -112,19 +116,18 @@ public final class AnalysisBench implements Callable<Integer> {
         PetriNet net = make.apply(n);
         Analyzer.Options options = Analyzer.Options.defaults().withLimits(new Limits(maxStates, memory)).withThreads(threads);
         AnalysisReport best = null;
-        int total = maxStates == Long.MAX_VALUE ? runs + 1 : 1;
-        for (int i = 0; i < total; i++) {
+        AnalysisReport first = null;
+        for (int i = 0; i < Math.max(1, runs); i++) {
             AnalysisReport r = Analyzer.analyzeBinary(net, options);
-            if (i == 0 && total > 1) {
-                continue;
-            }
+            first = first == null ? r : first;
             if (best == null || r.seconds() < best.seconds()) {
                 best = r;
             }
         }
         return new Row(family + "_" + n, net.places().size(), net.transitions().size(), best.states(), best.edges(),
-                best.complete(), best.seconds(), best.cpuSeconds(), best.states() / Math.max(1e-9, best.seconds()),
-                best.states() / Math.max(1e-9, best.cpuSeconds()), best.memoryBytes() / 1048576.0);
+                best.complete(), threads, best.seconds(), best.cpuSeconds(),
+                best.states() / Math.max(1e-9, best.seconds()), best.states() / Math.max(1e-9, best.cpuSeconds()),
+                first.states() / Math.max(1e-9, first.seconds()), best.memoryBytes() / 1048576.0);
     }
 
     private static long heapPeak() {
