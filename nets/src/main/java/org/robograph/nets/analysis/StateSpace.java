@@ -7,8 +7,8 @@ import java.util.function.BooleanSupplier;
  * {@code long[]} arena gives the marking of state {@code i} (at offset {@code (i mod P) * words} of page
  * {@code i / P}, pages of at most 256 KiB), read sequentially as the queue advances: the BFS queue is the
  * numbering itself. The visited set is a {@link MarkingTable}. The queue is expanded in blocks of consecutive
- * states ({@link SuccessorBlock}: successors generated, hashed, repeats within the block found, the rest
- * looked up with their cache misses overlapped), handed out by a {@link BlockRing} to helper threads when
+ * states ({@link SuccessorBlock}: successors generated, hashed and looked up with their cache misses
+ * overlapped), handed out by a {@link BlockRing} to helper threads when
  * there are several and numbered here in queue order, so the graph is the same with any number of threads.
  * Per state a parent pointer ({@code int} pages; shortest firing sequences, the transitions found again
  * when one is asked for); successor lists in compressed-row form, transitions as narrow as the net allows
@@ -229,8 +229,8 @@ final class StateSpace {
     }
 
     /**
-     * Numbers the block's new successors (looking up again those the preparing thread did not find: another
-     * block may have added them since) and records its edges. Returns the edge count after it, or -1 when a
+     * Numbers the block's new successors (looking up again those the preparing thread did not find: an
+     * earlier block, or an earlier successor in this one, may have added them since) and records its edges. Returns the edge count after it, or -1 when a
      * limit stopped the exploration.
      */
     private long commit(SuccessorBlock b, long e) {
@@ -252,29 +252,23 @@ final class StateSpace {
             for (int i = from; i < to; i++) {
                 int target = b.resolved[i];
                 if (target < 0) {
-                    int first = -1 - target;
-                    if (first != i) {
-                        target = b.target[first];
+                    int off = i * words;
+                    int h = b.hash[i];
+                    int slot = table.find(b.marking, off, h);
+                    if (slot >= 0) {
+                        target = table.state(slot);
                     } else {
-                        int off = i * words;
-                        int h = b.hash[i];
-                        int slot = table.find(b.marking, off, h);
-                        if (slot >= 0) {
-                            target = table.state(slot);
-                        } else {
-                            if (count >= maxStates) {
-                                stop(s, "max-states (" + maxStates + ") reached");
-                                return -1;
-                            }
-                            MarkingTable before = table;
-                            if (!ensureStateCapacity()) {
-                                stop(s, "max-memory reached after " + count + " states");
-                                return -1;
-                            }
-                            int free = table == before ? -1 - slot : table.freeSlot(h);
-                            target = insert(b.marking, off, s, h, free);
+                        if (count >= maxStates) {
+                            stop(s, "max-states (" + maxStates + ") reached");
+                            return -1;
                         }
-                        b.target[i] = target;
+                        MarkingTable before = table;
+                        if (!ensureStateCapacity()) {
+                            stop(s, "max-memory reached after " + count + " states");
+                            return -1;
+                        }
+                        int free = table == before ? -1 - slot : table.freeSlot(h);
+                        target = insert(b.marking, off, s, h, free);
                     }
                 }
                 int page = (int) (e >>> EDGE_PAGE_BITS);

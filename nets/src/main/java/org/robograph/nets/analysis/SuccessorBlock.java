@@ -2,11 +2,13 @@ package org.robograph.nets.analysis;
 
 /**
  * The successors of a run of consecutive states, prepared for the explorer to number: generated into one
- * buffer, hashed, repeats within the block marked (siblings share many successors), and each first occurrence
- * looked up in the visited set. Any exploring thread may {@link #prepare} a block; only the thread that
- * numbers states commits it, in block order. Its look-ups are a hint: a successor "not found" may have been
- * added since, so the committing thread looks again before adding it; a state found stays found.
- * The buffers are allocated once and reused block after block.
+ * buffer, hashed, and looked up in the visited set, the home slots of all touched first in one loop so that
+ * their cache misses overlap. Any exploring thread may {@link #prepare} a block; only the thread that
+ * numbers states commits it, in block order. The look-ups are a hint: a successor "not found" may have been
+ * added since (by an earlier block, or earlier in this one), so the committing thread looks again before
+ * adding it; a state found stays found. (Finding repeats within a block in a small local table first saved
+ * 7% of the look-ups on philosophers_20 and cost more than it saved.) The buffers are allocated once and
+ * reused block after block.
  */
 final class SuccessorBlock {
     /** No overflow. */
@@ -18,21 +20,13 @@ final class SuccessorBlock {
     final long[] marking;
     final int[] transition;
     final int[] hash;
-    /**
-     * Successor {@code i}'s state when known ({@code >= 0}: the look-up found it or its first occurrence in
-     * the block); otherwise {@code -1 - j} for its first occurrence {@code j} in the block, {@code j == i} for
-     * a first occurrence the look-up did not find.
-     */
+    /** successor {@code i}'s state when the look-up found it, else -1 */
     final int[] resolved;
-    /** the unresolved first occurrences, {@code missing[0 .. missingCount)} */
+    /** the successors the look-up did not find, {@code missing[0 .. missingCount)} */
     final int[] missing;
     int missingCount;
-    /** successor {@code i}'s state, filled in by the committing thread for the unresolved first occurrences */
-    final int[] target;
     /** the successors of state {@code from + j} are {@code first[j] .. first[j + 1]} */
     final int[] first;
-    private final int[] uniqueAt;
-    private final int[] local;
     private final long[] current;
 
     private int from;
@@ -49,16 +43,13 @@ final class SuccessorBlock {
         hash = new int[capacity];
         resolved = new int[capacity];
         missing = new int[capacity];
-        target = new int[capacity];
         first = new int[maxStates + 1];
-        uniqueAt = new int[capacity];
-        local = new int[Integer.highestOneBit(capacity * 2 - 1) * 2];
         current = new long[words];
     }
 
     /** Bytes a block of {@code capacity} successors and {@code maxStates} states takes. */
     static long bytes(long capacity, int maxStates, int words) {
-        return capacity * (8L * words + 28 + 8) + (maxStates + 1) * 4L + words * 8L;
+        return capacity * (8L * words + 16) + (maxStates + 1) * 4L + words * 8L;
     }
 
     int capacity() {
@@ -102,72 +93,26 @@ final class SuccessorBlock {
         }
         first[n] = used;
         states = n;
-        int unique = markRepeats(used);
-        // touch the home slots of all first occurrences in a loop without branches, so that their cache and
-        // TLB misses overlap instead of coming one after the other; then look each one up
+        for (int i = 0; i < used; i++) {
+            hash[i] = MarkingTable.hash(marking, i * words, words);
+        }
+        // touch all home slots in a loop without branches, so that their cache and TLB misses overlap
+        // instead of coming one after the other; then look each one up
         long sink = 0;
-        for (int q = 0; q < unique; q++) {
-            sink += table.touch(hash[uniqueAt[q]]);
+        for (int i = 0; i < used; i++) {
+            sink += table.touch(hash[i]);
         }
         int m = 0;
-        for (int q = 0; q < unique; q++) {
-            int i = uniqueAt[q];
+        for (int i = 0; i < used; i++) {
             int slot = table.find(marking, i * words, hash[i]);
             if (slot >= 0) {
                 resolved[i] = table.state(slot);
             } else {
+                resolved[i] = -1;
                 missing[m++] = i;
             }
         }
         missingCount = m;
-        // repeats of a first occurrence that was found are found too
-        for (int i = 0; i < used; i++) {
-            int r = resolved[i];
-            if (r < 0 && -1 - r != i && resolved[-1 - r] >= 0) {
-                resolved[i] = resolved[-1 - r];
-            }
-        }
         touched += sink;
-    }
-
-    /**
-     * Hashes successors {@code 0 .. used - 1} and points each at its first occurrence ({@link #resolved}
-     * {@code = -1 - j}); returns how many are first occurrences, listed in {@code uniqueAt}.
-     */
-    private int markRepeats(int used) {
-        int localMask = Integer.highestOneBit(Math.max(1, used) * 2 - 1) * 2 - 1;
-        int unique = 0;
-        for (int i = 0; i < used; i++) {
-            int h = MarkingTable.hash(marking, i * words, words);
-            hash[i] = h;
-            int ls = (h ^ (h >>> 16)) & localMask;
-            while (true) {
-                int j = local[ls] - 1;
-                if (j < 0) {
-                    local[ls] = i + 1;
-                    resolved[i] = -1 - i;
-                    uniqueAt[unique++] = i;
-                    break;
-                }
-                if (hash[j] == h && sameSuccessor(i, j)) {
-                    resolved[i] = -1 - j;
-                    break;
-                }
-                ls = (ls + 1) & localMask;
-            }
-        }
-        java.util.Arrays.fill(local, 0, localMask + 1, 0);
-        return unique;
-    }
-
-    private boolean sameSuccessor(int i, int j) {
-        int a = i * words;
-        int b = j * words;
-        for (int w = 0; w < words; w++) {
-            if (marking[a + w] != marking[b + w]) {
-                return false;
-            }
-        }
-        return true;
     }
 }
