@@ -25,6 +25,11 @@ public final class AnalysisView extends VBox {
         analyze.setOnAction(e -> vm.analyze());
         analyze.disableProperty().bind(vm.runningProperty());
         analyze.setMinWidth(javafx.scene.layout.Region.USE_PREF_SIZE);
+        Button stop = new Button("Stop");
+        stop.setId("analysis-stop");
+        stop.setOnAction(e -> vm.stop());
+        stop.disableProperty().bind(vm.runningProperty().not());
+        stop.setMinWidth(javafx.scene.layout.Region.USE_PREF_SIZE);
         Label summary = label("analysis-summary");
         summary.textProperty().bind(vm.summaryProperty());
         Label abstraction = label("analysis-abstraction");
@@ -81,7 +86,8 @@ public final class AnalysisView extends VBox {
                 timer.stop();
             }
         });
-        getChildren().addAll(analyze, summary, abstraction, list, controls, position);
+        getChildren().addAll(new javafx.scene.layout.HBox(6, analyze, stop), summary, abstraction, list, controls,
+                position);
     }
 
     private static Label label(String id) {

@@ -57,6 +57,8 @@ public final class AnalysisViewModel {
     private final FiringPlayerViewModel player;
     private Optional<AnalysisReport> report = Optional.empty();
     private PetriNet analysed;
+    // the latest analysis's stop flag (one per run: Stop never reaches a later run)
+    private java.util.concurrent.atomic.AtomicBoolean stopRequested = new java.util.concurrent.atomic.AtomicBoolean();
     private int runs;
     private int changes;
 
@@ -97,7 +99,10 @@ public final class AnalysisViewModel {
         int changesAtStart = changes;
         running.set(true);
         summary.set("Analysing " + snapshot.name() + " (at most " + bounds.maxStates() + " states)...");
-        Analyzer.Options options = new Analyzer.Options(bounds, Invariants.DEFAULT_MAX_ROWS, Optional.of(library));
+        var stop = new java.util.concurrent.atomic.AtomicBoolean();
+        stopRequested = stop;
+        Analyzer.Options options = new Analyzer.Options(bounds, Invariants.DEFAULT_MAX_ROWS, Optional.of(library))
+                .withCancel(stop::get);
         background.execute(() -> {
             AnalysisReport r;
             try {
@@ -171,6 +176,16 @@ public final class AnalysisViewModel {
     }
 
     /**
+     * The Stop command: the running analysis ends within a few thousand states and lists what it found so
+     * far as an incomplete result ("cancelled"). Nothing happens when none is running.
+     */
+    public void stop() {
+        if (running.get() && !stopRequested.getAndSet(true)) {
+            summary.set(summary.get().replaceFirst("\\.\\.\\.$", "") + " \u2014 stopping...");
+        }
+    }
+
+    /**
      * The document was edited: the overlay and highlight go (they may no longer match it) and the list,
      * kept, is flagged stale.
      */
@@ -187,6 +202,7 @@ public final class AnalysisViewModel {
 
     /** Another document was opened: forget everything. */
     public void reset() {
+        stopRequested.set(true);
         runs++;
         changes++;
         selected.set(null);

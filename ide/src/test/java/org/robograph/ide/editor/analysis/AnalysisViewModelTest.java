@@ -197,4 +197,35 @@ class AnalysisViewModelTest {
         ui.get(1).run();
         assertThat(vm.problems()).extracting(AnalysisProblem::kind).doesNotContain(Kind.DEADLOCK);
     }
+
+    @Test
+    void stopEndsARunningAnalysisWithWhatItFoundSoFar() {
+        net = ScalableNets.tokenRing(16); // 1,048,576 markings
+        List<Runnable> background = new ArrayList<>();
+        AnalysisViewModel vm = analysis(background::add, Runnable::run);
+        vm.limitsProperty().set(new Limits(10_000_000, 1L << 30));
+        vm.analyze();
+        assertThat(vm.runningProperty().get()).isTrue();
+
+        vm.stop();
+        assertThat(vm.summaryProperty().get()).endsWith("stopping...");
+        background.get(0).run();
+
+        assertThat(vm.runningProperty().get()).isFalse();
+        var r = vm.report().orElseThrow();
+        assertThat(r.cancelled()).isTrue();
+        assertThat(r.states()).isGreaterThan(0).isLessThan(1L << 20);
+        assertThat(vm.summaryProperty().get()).contains("INCOMPLETE (cancelled)");
+    }
+
+    @Test
+    void stopReachesOnlyTheRunItWasMeantFor() {
+        List<Runnable> background = new ArrayList<>();
+        AnalysisViewModel vm = analysis(background::add, Runnable::run);
+        vm.stop(); // nothing running: nothing to stop
+        vm.analyze();
+        background.get(0).run();
+
+        assertThat(vm.report().orElseThrow().complete()).isTrue();
+    }
 }
