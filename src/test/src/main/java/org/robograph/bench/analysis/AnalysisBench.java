@@ -25,9 +25,10 @@ import picocli.CommandLine.Option;
 /**
  * States per second of the binary analyzer (the dispatcher's FiringRule, compiled into masks) on the scalable models:
  * dining philosophers N=5..12, token rings, and two nets of 100+ places explored up to
- * {@code --goal-states}. Each row is the fastest (wall time) of {@code --runs} explorations in this JVM; "first
- * st/s" is the first of them, which also pays for JIT compilation and for the heap's first growth (on a VM
- * whose fresh memory is slow to fault in, that is most of the difference). Wall and CPU time are both shown
+ * {@code --goal-states}. Each row is the fastest (wall time) of {@code --runs} explorations in this JVM (after
+ * one more to warm up the JIT on the small, complete models); "first st/s" is the very first exploration of
+ * the model, which also pays for JIT compilation and for the heap's first growth (on a VM whose fresh memory
+ * is slow to fault in, that is most of the difference on the large ones). Wall and CPU time are both shown
  * because the machine may be shared: "st/cpu-s" is states per CPU-second of all exploring threads. "store"
  * is the analyzer's own arrays, "heap peak" the JVM's peak heap use over the whole run (post-exploration
  * passes included). The system load average before and after is printed too: on a shared machine both wall
@@ -117,10 +118,12 @@ public final class AnalysisBench implements Callable<Integer> {
         Analyzer.Options options = Analyzer.Options.defaults().withLimits(new Limits(maxStates, memory)).withThreads(threads);
         AnalysisReport best = null;
         AnalysisReport first = null;
-        for (int i = 0; i < Math.max(1, runs); i++) {
+        // a complete model is small: one more run first, only to warm up the JIT
+        int warmUp = maxStates == Long.MAX_VALUE ? 1 : 0;
+        for (int i = 0; i < Math.max(1, runs) + warmUp; i++) {
             AnalysisReport r = Analyzer.analyzeBinary(net, options);
             first = first == null ? r : first;
-            if (best == null || r.seconds() < best.seconds()) {
+            if (i >= warmUp && (best == null || r.seconds() < best.seconds())) {
                 best = r;
             }
         }
