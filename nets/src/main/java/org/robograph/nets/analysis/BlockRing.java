@@ -69,7 +69,7 @@ final class BlockRing {
     void startHelpers(int n, Semantics prototype) {
         for (int i = 0; i < n; i++) {
             Helper h = new Helper(prototype.forThread());
-            Thread t = new Thread(h, "robograph-analysis-" + (helpers.size() + 1));
+            Thread t = new Thread(h, "robograph-explorer-" + (helpers.size() + 1));
             t.setDaemon(true);
             h.thread = t;
             helpers.add(h);

@@ -148,7 +148,7 @@ class ParallelExplorationTest {
 
     private static void assertNoHelperThreadLeft() {
         List<String> left = Thread.getAllStackTraces().keySet().stream().map(Thread::getName)
-                .filter(n -> n.startsWith("robograph-analysis-")).toList();
+                .filter(n -> n.startsWith("robograph-explorer-")).toList();
         assertThat(left).isEmpty();
     }
 
