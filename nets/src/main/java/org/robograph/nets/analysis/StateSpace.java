@@ -40,12 +40,17 @@ final class StateSpace {
     private static final int MAX_BLOCK_STATES = 256;
     /** Successors a block's buffer holds (more when one state can have more). */
     private static final int BLOCK_SUCCESSORS = 16384;
-    /** States found before helper threads start: small nets are done before a thread would be. */
-    private static final int HELPERS_FROM = 4096;
+    /**
+     * States found before helper threads start. Below it one thread is as fast (philosophers 9 and 10,
+     * 20,000 and 60,000 states, ran at half speed with a helper from 4,096: the table is still in one
+     * processor's cache and the run is over in milliseconds).
+     */
+    static final int HELPERS_FROM = 1 << 16;
 
     private final Semantics semantics;
     private final int words;
     private final int threads;
+    private final int helpersFrom;
     // states per page of the arena and the per-state arrays: 2^pageBits, at most 256 KiB of arena
     private final int pageBits;
     private final int pageSize;
@@ -80,10 +85,11 @@ final class StateSpace {
     // what the slot touches read; kept so that the JIT cannot drop those loads
     private long touched;
 
-    private StateSpace(Semantics semantics, Limits limits, BooleanSupplier cancel, int threads) {
+    private StateSpace(Semantics semantics, Limits limits, BooleanSupplier cancel, int threads, int helpersFrom) {
         this.semantics = semantics;
         this.words = semantics.words();
         this.threads = Math.max(1, threads);
+        this.helpersFrom = helpersFrom;
         this.pageBits = Math.max(4, PAGE_BYTES_BITS - 3 - (32 - Integer.numberOfLeadingZeros(Math.max(1, words) - 1)));
         this.pageSize = 1 << pageBits;
         this.pageMask = pageSize - 1;
@@ -115,7 +121,13 @@ final class StateSpace {
      * incomplete with stop reason {@link #CANCELLED}.
      */
     static StateSpace explore(Semantics semantics, Limits limits, BooleanSupplier cancel, int threads) {
-        StateSpace s = new StateSpace(semantics, limits, cancel, threads);
+        return explore(semantics, limits, cancel, threads, HELPERS_FROM);
+    }
+
+    /** {@link #explore(Semantics, Limits, BooleanSupplier, int)} with helpers from {@code helpersFrom} states on. */
+    static StateSpace explore(Semantics semantics, Limits limits, BooleanSupplier cancel, int threads,
+                              int helpersFrom) {
+        StateSpace s = new StateSpace(semantics, limits, cancel, threads, helpersFrom);
         long start = System.nanoTime();
         long cpuStart = threadCpuNanos();
         try {
@@ -201,7 +213,7 @@ final class StateSpace {
                     return;
                 }
             }
-            if (!ring.hasHelpers() && threads > 1 && count >= HELPERS_FROM) {
+            if (!ring.hasHelpers() && threads > 1 && count >= helpersFrom) {
                 ring.startHelpers(threads - 1, semantics);
             }
             var next = ring.next();

@@ -21,10 +21,10 @@ class ParallelExplorationTest {
     @ParameterizedTest
     @ValueSource(ints = {2, 3, 5})
     void philosophersGiveTheSameGraphWithAnyNumberOfThreads(int threads) {
-        BinarySemantics sem = new BinarySemantics(FiringRule.of(ScalableNets.philosophers(10)));
+        BinarySemantics sem = new BinarySemantics(FiringRule.of(ScalableNets.philosophers(11)));
         StateSpace one = StateSpace.explore(sem, UNLIMITED, () -> false, 1);
         StateSpace many = StateSpace.explore(sem, UNLIMITED, () -> false, threads);
-        assertThat(one.stateCount()).isEqualTo(59049);
+        assertThat(one.stateCount()).isEqualTo(177147);
         assertThat(many.helpers()).as("helpers really ran").isEqualTo(threads - 1);
         assertSameGraph(one, many);
     }
@@ -32,8 +32,9 @@ class ParallelExplorationTest {
     @Test
     void aTokenRingGivesTheSameGraph() {
         BinarySemantics sem = new BinarySemantics(FiringRule.of(ScalableNets.tokenRing(12)));
-        assertSameGraph(StateSpace.explore(sem, UNLIMITED, () -> false, 1),
-                StateSpace.explore(sem, UNLIMITED, () -> false, 4));
+        StateSpace four = StateSpace.explore(sem, UNLIMITED, () -> false, 4, 1024);
+        assertThat(four.helpers()).isEqualTo(3);
+        assertSameGraph(StateSpace.explore(sem, UNLIMITED, () -> false, 1), four);
     }
 
     @Test
@@ -44,7 +45,8 @@ class ParallelExplorationTest {
             BinarySemantics sem = new BinarySemantics(FiringRule.of(net));
             Limits limits = new Limits(200_000, 1L << 30);
             StateSpace one = StateSpace.explore(sem, limits, () -> false, 1);
-            StateSpace two = StateSpace.explore(sem, limits, () -> false, 2);
+            // helpers early, so that nets of a few thousand states have them too
+            StateSpace two = StateSpace.explore(sem, limits, () -> false, 2, 256);
             assertSameGraph(one, two);
             if (two.helpers() > 0) {
                 compared++;
@@ -69,7 +71,7 @@ class ParallelExplorationTest {
     void placeTransitionSemanticsGivesTheSameGraph() {
         PtSemantics sem = new PtSemantics(PtNet.of(ScalableNets.philosophers(9)), 2);
         StateSpace one = StateSpace.explore(sem, UNLIMITED, () -> false, 1);
-        StateSpace two = StateSpace.explore(sem, UNLIMITED, () -> false, 2);
+        StateSpace two = StateSpace.explore(sem, UNLIMITED, () -> false, 2, 1024);
         assertThat(two.helpers()).isEqualTo(1);
         assertSameGraph(one, two);
     }
@@ -85,7 +87,7 @@ class ParallelExplorationTest {
         assertThat(one.overflowState()).isGreaterThan(StateSpace.CANCEL_CHECK_INTERVAL);
         // several times: the block that overflows must not be handed to a helper before it is read
         for (int run = 0; run < 10; run++) {
-            StateSpace many = StateSpace.explore(sem, UNLIMITED, () -> false, 3);
+            StateSpace many = StateSpace.explore(sem, UNLIMITED, () -> false, 3, 1024);
             assertThat(many.helpers()).isEqualTo(2);
             assertThat(many.overflowState()).isEqualTo(one.overflowState());
             assertThat(many.stopReason()).isEqualTo(one.stopReason()).contains("counter width");
@@ -95,11 +97,11 @@ class ParallelExplorationTest {
 
     @Test
     void analysisReportsAreTheSameWithHelpers() {
-        PetriNet net = ScalableNets.philosophers(9);
+        PetriNet net = ScalableNets.philosophers(11);
         Analyzer.Options options = Analyzer.Options.defaults();
         AnalysisReport one = Analyzer.analyzeBinary(net, options.withThreads(1));
         AnalysisReport two = Analyzer.analyzeBinary(net, options.withThreads(2));
-        assertThat(two.states()).isEqualTo(one.states()).isEqualTo(19683);
+        assertThat(two.states()).isEqualTo(one.states()).isEqualTo(177147);
         assertThat(two.edges()).isEqualTo(one.edges());
         assertThat(two.deadlocks()).isEqualTo(one.deadlocks()).isNotEmpty();
         assertThat(two.live()).isEqualTo(one.live());
@@ -108,7 +110,7 @@ class ParallelExplorationTest {
 
     @Test
     void aFailingHelperFailsTheExplorationLoudlyAndLeavesNoThread() {
-        BinarySemantics real = new BinarySemantics(FiringRule.of(ScalableNets.philosophers(10)));
+        BinarySemantics real = new BinarySemantics(FiringRule.of(ScalableNets.philosophers(11)));
         AtomicInteger calls = new AtomicInteger();
         Semantics failingHelpers = new Delegating(real) {
             @Override
@@ -134,7 +136,8 @@ class ParallelExplorationTest {
     void aCancelledParallelExplorationLeavesNoThread() {
         AtomicInteger asked = new AtomicInteger();
         AnalysisReport r = Analyzer.analyzeBinary(ScalableNets.tokenRing(16),
-                Analyzer.Options.defaults().withThreads(3).withCancel(() -> asked.incrementAndGet() >= 4));
+                // the 20th look comes after 81,920 states: helpers have started by then
+                Analyzer.Options.defaults().withThreads(3).withCancel(() -> asked.incrementAndGet() >= 20));
         assertThat(r.cancelled()).isTrue();
         assertThat(r.states()).isLessThan(1L << 20);
         assertNoHelperThreadLeft();
