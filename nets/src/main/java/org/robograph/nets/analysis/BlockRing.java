@@ -28,7 +28,6 @@ final class BlockRing {
     private final Semantics semantics;
     private final SuccessorBlock[] blocks;
     private final AtomicIntegerArray status;
-    private final int worst;
     private final int maxStatesPerBlock;
 
     private final Object claims = new Object();
@@ -42,7 +41,6 @@ final class BlockRing {
     private volatile boolean closed;
     private volatile Throwable failure;
     private final List<Helper> helpers = new ArrayList<>();
-    private long sink;
 
     /**
      * @param worst      most successors one state can have
@@ -53,8 +51,7 @@ final class BlockRing {
         this.semantics = semantics;
         this.blocks = blocks.toArray(SuccessorBlock[]::new);
         this.status = new AtomicIntegerArray(this.blocks.length);
-        this.worst = Math.max(1, worst);
-        this.maxStatesPerBlock = Math.max(1, Math.min(maxStatesPerBlock, this.blocks[0].capacity() / this.worst));
+        this.maxStatesPerBlock = Math.max(1, Math.min(maxStatesPerBlock, this.blocks[0].capacity() / Math.max(1, worst)));
     }
 
     /**

@@ -38,8 +38,8 @@ final class StateSpace {
     private static final int BLOCK_TARGET = 256;
     /** Most states in one block. */
     private static final int MAX_BLOCK_STATES = 256;
-    /** Successors a block's buffer holds (more when one state can have more). */
-    private static final int BLOCK_SUCCESSORS = 16384;
+    /** Successors a block's buffer holds (more when one state can have more): room for a block of the target size. */
+    private static final int BLOCK_SUCCESSORS = 16 * BLOCK_TARGET;
     /**
      * States found before helper threads start. Below it one thread is as fast (philosophers 9 and 10,
      * 20,000 and 60,000 states, ran at half speed with a helper from 4,096: the table is still in one
