@@ -61,6 +61,9 @@ public final class SimRunCommand implements Callable<Integer> {
     @Option(names = "--trace", paramLabel = "FILE|-", description = "write the trace here ('-' for standard output)")
     String trace;
 
+    @Option(names = "--log", paramLabel = "FILE", description = "write the robot dispatcher's log (*.log.xml) here, for 'log' and 'ide --play'")
+    Path log;
+
     @Override
     public Integer call() throws Exception {
         PrintWriter err = new PrintWriter(new OutputStreamWriter(System.err, StandardCharsets.UTF_8), true);
@@ -90,7 +93,7 @@ public final class SimRunCommand implements Callable<Integer> {
                 : Files.newBufferedWriter(Path.of(trace), StandardCharsets.UTF_8);
         try {
             SimulatedRun.Outcome outcome = SimulatedRun.run(options, net, argValues, LibraryNetSource.of(netDirs),
-                    Optional.ofNullable(traceOut));
+                    Optional.ofNullable(traceOut), Optional.ofNullable(log));
             if (outcome.status().filter("rejected"::equals).isPresent()) {
                 err.println("robograph run: rejected: " + outcome.error().orElse(""));
                 return 2;

@@ -1,6 +1,8 @@
 package org.robograph.sim.run;
 
 import java.io.Writer;
+import java.nio.file.Path;
+import java.time.Clock;
 import java.util.LinkedHashMap;
 import java.util.Map;
 import java.util.Objects;
@@ -13,6 +15,7 @@ import org.robograph.dispatch.engine.NetInstance;
 import org.robograph.dispatch.NetSource;
 import org.robograph.dispatch.StatusEvent;
 import org.robograph.dispatch.engine.StatusKind;
+import org.robograph.dispatch.log.LogWriter;
 import org.robograph.dispatch.runner.TraceWriter;
 import org.robograph.jipc.broker.BrokerConfig;
 import org.robograph.jipc.broker.BrokerServer;
@@ -78,6 +81,16 @@ public final class SimulatedRun {
     /** Runs {@code net} with {@code args}; sub-nets come from {@code library}; the trace goes to {@code trace}. */
     public static Outcome run(Options options, PetriNet net, Map<String, Object> args, NetSource library,
                               Optional<Writer> trace) throws Exception {
+        return run(options, net, args, library, trace, Optional.empty());
+    }
+
+    /**
+     * {@link #run(Options, PetriNet, Map, NetSource, Optional)}, and the robot dispatcher's {@code *.log.xml}
+     * (as {@code ./robograph dispatch --log} writes it, times in simulated time) into {@code log}: what
+     * {@code ./robograph log} and the IDE's play-logger read.
+     */
+    public static Outcome run(Options options, PetriNet net, Map<String, Object> args, NetSource library,
+                              Optional<Writer> trace, Optional<Path> log) throws Exception {
         NetSource nets = ((NetSource) name -> name.equals(net.name()) ? Optional.of(net) : Optional.empty()).orElse(library);
         try (BrokerServer broker = BrokerServer.start(BrokerConfig.builder().port(0).bind("127.0.0.1").build());
              SimulatedSystem system = SimulatedSystem.start(options.world(), options.robot(), options.start(),
@@ -91,8 +104,11 @@ public final class SimulatedRun {
                         system.simulation().time());
             }
             CompletableFuture<Outcome> done = new CompletableFuture<>();
+            Optional<LogWriter> logWriter = log.map(f -> new LogWriter(f, dispatcher.name(),
+                    LogWriter.DEFAULT_MAX_BYTES, Clock.systemUTC()));
             dispatcher.execute(() -> {
                 trace.ifPresent(w -> dispatcher.addListener(new TraceWriter(w, dispatcher)));
+                logWriter.ifPresent(dispatcher::addListener);
                 dispatcher.addListener(new DispatcherListener() {
                     @Override
                     public void onStatus(StatusEvent e, NetInstance instance) {
@@ -129,6 +145,7 @@ public final class SimulatedRun {
                         Optional.of("no end within " + options.wallTimeoutSeconds() + " s of wall time"),
                         system.simulation().time());
             } finally {
+                closeOnLoop(dispatcher, logWriter);
                 trace.ifPresent(w -> {
                     try {
                         w.flush();
@@ -138,5 +155,24 @@ public final class SimulatedRun {
                 });
             }
         }
+    }
+
+    /** Closes the log on the dispatcher's loop, which writes it, once the steps before have run. */
+    private static void closeOnLoop(org.robograph.dispatch.Dispatcher dispatcher, Optional<LogWriter> log)
+            throws Exception {
+        if (log.isEmpty()) {
+            return;
+        }
+        CompletableFuture<Void> closed = new CompletableFuture<>();
+        dispatcher.execute(() -> {
+            try {
+                dispatcher.removeListener(log.get());
+                log.get().close();
+                closed.complete(null);
+            } catch (Exception | Error e) {
+                closed.completeExceptionally(e);
+            }
+        });
+        closed.get(10, TimeUnit.SECONDS);
     }
 }
