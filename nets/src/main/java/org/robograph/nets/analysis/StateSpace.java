@@ -242,8 +242,8 @@ final class StateSpace {
 
     /**
      * Numbers the block's new successors (looking up again those the preparing thread did not find: an
-     * earlier block, or an earlier successor in this one, may have added them since) and records its edges. Returns the edge count after it, or -1 when a
-     * limit stopped the exploration.
+     * earlier block, or an earlier successor in this one, may have added them since) and records its edges.
+     * Returns the edge count after it, or -1 when a limit stopped the exploration.
      */
     private long commit(SuccessorBlock b, long e) {
         final int words = this.words;
