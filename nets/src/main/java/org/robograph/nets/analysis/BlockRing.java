@@ -117,12 +117,15 @@ final class BlockRing {
         }
     }
 
-    /** The block {@link #next} returned is committed; its buffers may be reused. */
-    void committed() {
+    /**
+     * The block {@link #next} returned is committed (its buffers may be reused) and states
+     * {@code 0 .. count - 1} are numbered: one wake-up of the helpers for both.
+     */
+    void committed(int count, int perBlock) {
         int slot = (int) (committing % blocks.length);
         committing++;
         status.set(slot, FREE);
-        wakeHelpers();
+        publish(count, perBlock);
     }
 
     /** Whether the block in {@code slot}, which the explorer waits for, will never come: nothing left to expand. */

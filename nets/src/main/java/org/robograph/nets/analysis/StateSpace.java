@@ -45,7 +45,7 @@ final class StateSpace {
      * 20,000 and 60,000 states, ran at half speed with a helper from 4,096: the table is still in one
      * processor's cache and the run is over in milliseconds).
      */
-    static final int HELPERS_FROM = 1 << 16;
+    private static final int HELPERS_FROM = 1 << 16;
 
     private final Semantics semantics;
     private final int words;
@@ -231,11 +231,10 @@ final class StateSpace {
                 stop(b.overflow(), "a token count exceeds the counter width (a place may be unbounded)");
                 return;
             }
-            // from here on a helper may reuse the block
-            ring.committed();
-            // blocks of about BLOCK_TARGET successors: their look-ups stay in the cache between touch and use
+            // from here on a helper may reuse the block; blocks of about BLOCK_TARGET successors: their
+            // look-ups stay in the cache between touch and use
             long degree = Math.max(1, e / Math.max(1, expanded));
-            ring.publish(count, (int) Math.max(1, BLOCK_TARGET / degree));
+            ring.committed(count, (int) Math.max(1, BLOCK_TARGET / degree));
         }
         complete = true;
     }

@@ -102,8 +102,7 @@ public final class FollowPathModule extends RobotModule {
      * elsewhere, or another task planned since) the goal is planned again from here first.
      */
     private void onFollowPath(Message m) {
-        Optional<Point> goal = m.data().get("x") instanceof Number x && m.data().get("y") instanceof Number y
-                ? Optional.of(new Point(x.doubleValue(), y.doubleValue())) : Optional.empty();
+        Optional<Point> goal = pointOf(m.data());
         if (goal.isPresent() && !planServes(goal.get())) {
             replanningFor = goal.get();
             publish("set_goal", Map.of("x", goal.get().x(), "y", goal.get().y()));
@@ -125,7 +124,12 @@ public final class FollowPathModule extends RobotModule {
     }
 
     private static Optional<Point> goalOf(Map<String, Object> planData) {
-        return planData.get("goal") instanceof Map<?, ?> g && g.get("x") instanceof Number x && g.get("y") instanceof Number y
+        return pointOf(planData.get("goal"));
+    }
+
+    /** {@code {x, y}} as a point, when it is a map with two numbers there. */
+    private static Optional<Point> pointOf(Object value) {
+        return value instanceof Map<?, ?> p && p.get("x") instanceof Number x && p.get("y") instanceof Number y
                 ? Optional.of(new Point(x.doubleValue(), y.doubleValue())) : Optional.empty();
     }
 
