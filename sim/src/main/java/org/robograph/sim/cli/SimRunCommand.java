@@ -88,12 +88,25 @@ public final class SimRunCommand implements Callable<Integer> {
             err.println("robograph run: cannot load world '" + world + "': " + e.getMessage());
             return 2;
         }
-        Writer traceOut = trace == null ? null : trace.equals("-")
-                ? new OutputStreamWriter(System.out, StandardCharsets.UTF_8)
-                : Files.newBufferedWriter(Path.of(trace), StandardCharsets.UTF_8);
+        Writer traceOut;
         try {
-            SimulatedRun.Outcome outcome = SimulatedRun.run(options, net, argValues, LibraryNetSource.of(netDirs),
-                    Optional.ofNullable(traceOut), Optional.ofNullable(log));
+            traceOut = trace == null ? null : trace.equals("-")
+                    ? new OutputStreamWriter(System.out, StandardCharsets.UTF_8)
+                    : Files.newBufferedWriter(Path.of(trace), StandardCharsets.UTF_8);
+        } catch (java.io.IOException e) {
+            err.println("robograph run: cannot write the trace to " + trace + ": " + e);
+            return 2;
+        }
+        try {
+            SimulatedRun.Outcome outcome;
+            try {
+                outcome = SimulatedRun.run(options, net, argValues, LibraryNetSource.of(netDirs),
+                        Optional.ofNullable(traceOut), Optional.ofNullable(log));
+            } catch (java.io.UncheckedIOException e) {
+                // the log file could not be opened (LogWriter says which)
+                err.println("robograph run: " + e.getMessage() + ": " + e.getCause());
+                return 2;
+            }
             if (outcome.status().filter("rejected"::equals).isPresent()) {
                 err.println("robograph run: rejected: " + outcome.error().orElse(""));
                 return 2;

@@ -43,4 +43,16 @@ class SimRunCommandTest {
         int exit = new CommandLine(new SimRunCommand()).execute(GO_POINT.toString());
         assertThat(exit).isEqualTo(2);
     }
+
+    @Test
+    void aLogOrTraceThatCannotBeWrittenIsInvalidInput(@TempDir Path dir) throws Exception {
+        Path notADirectory = Files.writeString(dir.resolve("file.txt"), "x");
+        int badLog = new CommandLine(new SimRunCommand()).execute(GO_POINT.toString(), "--sim", "--robot-at", "4,6",
+                "--speed", "8", "--wall-timeout", "60", "--arg", "x=6", "--arg", "y=6",
+                "--log", notADirectory.resolve("go.log.xml").toString());
+        assertThat(badLog).isEqualTo(2);
+        int badTrace = new CommandLine(new SimRunCommand()).execute(GO_POINT.toString(), "--sim", "--robot-at", "4,6",
+                "--arg", "x=6", "--arg", "y=6", "--trace", notADirectory.resolve("trace.jsonl").toString());
+        assertThat(badTrace).isEqualTo(2);
+    }
 }
